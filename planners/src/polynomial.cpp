@@ -93,6 +93,13 @@ Profile solve(int degree, const AxisRequest& r, double T) {
   return Profile({seg});
 }
 
+// the fraction by which a peak may exceed its limit: the rounding of evaluating it (the
+// coefficients' cancellation costs ~1e-14 relative). A fixed duration is accepted up to
+// kLimitSlack; the shortest duration is searched within a tenth of it, so that what it
+// finds passes the same test with room to spare
+constexpr double kLimitSlack = 1e-12;
+constexpr double kSearchSlack = 1e-13;
+
 // largest peak / limit over the limits that are set (0 when none is)
 double limit_ratio(const Profile& p, const Limits& lim) {
   if (!lim.vmax && !lim.amax && !lim.jmax) return 0;
@@ -123,14 +130,21 @@ double min_duration_unchecked(int degree, const AxisRequest& r) {
   if (lim.jmax) tc = std::max({tc, std::cbrt(dq / *lim.jmax), std::sqrt(speeds[0] / *lim.jmax),
                                std::sqrt(speeds[1] / *lim.jmax)});
   if (!(tc > 0)) tc = 1;
-  auto feasible = [&](double t) { return limit_ratio(solve(degree, r, t), lim) <= 1; };
+  // within the limits up to the rounding of the peaks (the slack a fixed duration is
+  // allowed below): a boundary value equal to its limit (a0 = amax) peaks on the limit
+  // for every T, and a strict test would bisect on the rounding noise
+  auto feasible = [&](double t) { return limit_ratio(solve(degree, r, t), lim) <= 1 + kSearchSlack; };
   double lo = tc * 1e-3, hi = lo;
   bool found = false;
   if (feasible(lo)) {  // already feasible: the crossing lies in (0, lo]
     // ... unless the limits do not bound the duration at all: between two velocities
     // with dq = 0 and only vmax, the peak velocity is the same however short the
     // move (found by fuzz/fuzz_planners.cpp: the bisection ran T down to overflow)
-    if (feasible(tc * 1e-12)) return -1;
+    // The test allows 1e-9 over the limit: a peak that sits exactly on the limit for every
+    // T (the septic from rest to a = amax with dq = 0 peaks at the end, a = af, however
+    // short; found by fuzz/fuzz_planners.cpp) rounds to either side of it, and a bisection
+    // on that noise ran T down to a denormal that overflowed the coefficients
+    if (limit_ratio(solve(degree, r, tc * 1e-12), lim) <= 1 + 1e-9) return -1;
     hi = lo;
     lo = 0;
     found = true;
@@ -185,11 +199,19 @@ Result<Profile> plan_polynomial(int degree, const AxisRequest& request) {
   if (!r.duration) {
     auto t = polynomial_min_duration(degree, r);
     if (!t) return t.error();
-    return solve(degree, r, *t);
+    Profile p = solve(degree, r, *t);
+    // c_k = b_k / T^k: a last guard that no minimum so short that T^k underflows gets out
+    for (double c : p.segments().front().c) {
+      if (!std::isfinite(c)) {
+        return Error{std::string("limits: the ") + family_name(degree) + " polynomial's minimum duration (" +
+                     format_minimum(*t) + " s) is too short to represent its coefficients; give a duration"};
+      }
+    }
+    return p;
   }
   Profile p = solve(degree, r, *r.duration);
   // a fixed duration that breaks a given limit is an error that says the minimum
-  if (limit_ratio(p, r.limits) > 1 + 1e-12) {
+  if (limit_ratio(p, r.limits) > 1 + kLimitSlack) {
     const double t_min = min_duration_unchecked(degree, r);
     return invalid("duration", *r.duration,
                    std::string("the ") + family_name(degree) + " polynomial exceeds vmax/amax/jmax; " +

@@ -258,6 +258,28 @@ TEST(PolynomialTest, FuzzFindingsAreErrors) {
   // with amax as well, there is one
   r.limits.amax = 2;
   EXPECT_TRUE(plan_polynomial(7, r));
+
+  // dq = 0 from rest to a = af = amax (found by fuzz/fuzz_planners.cpp, q(0) came out NaN).
+  // Solved in exact rational arithmetic over s = t/T with q = v = a = j = 0 at s = 0 and
+  // q = v = j = 0, a = 1 at s = 1: q(s) = (5/2 s^4 - 7 s^5 + 13/2 s^6 - 2 s^7) af T^2, whose
+  // acceleration a(s) = af (30 s^2 - 140 s^3 + 195 s^4 - 84 s^5) peaks at s = 1 at exactly
+  // af, whatever T: amax = af holds for every duration and bounds none
+  r = rest_to_rest(4.7679227941176469e-4, 4.7679227941176469e-4, 1);
+  r.duration.reset();
+  r.af = 4.7679227941176469e-4;
+  r.limits.amax = r.af;
+  EXPECT_EQ(plan_polynomial(7, r).error().message,
+            "limits: vmax/amax/jmax do not bound the septic polynomial's duration from below here (its peaks stay "
+            "within them however short the move); give amax or jmax, or a duration");
+  // with jmax as well the minimum is the jerk's: j(s) = af (60 s - 420 s^2 + 780 s^3 -
+  // 420 s^4) / T from the same polynomial has its extrema where 28 s^3 - 39 s^2 + 14 s - 1
+  // = 0, at s = 0.0947, 0.4387, 0.8594 with j T / af = 2.544, -4.211, 7.348341495074067
+  // (roots bisected to 1e-16 in Python), so T = 7.348341495074067 af / jmax
+  r.limits.jmax = 1;
+  auto bounded = plan_polynomial(7, r);
+  ASSERT_TRUE(bounded) << bounded.error().message;
+  EXPECT_NEAR(bounded->duration() / (7.348341495074067 * r.af), 1, 1e-9);
+  EXPECT_DOUBLE_EQ(bounded->at(0).q, r.q0);
 }
 
 }  // namespace
