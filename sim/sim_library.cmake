@@ -33,6 +33,7 @@ add_library(trajsim_sim
   ${CMAKE_CURRENT_LIST_DIR}/src/cartesian_path.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/path_deviation.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/measured_jerk.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/src/body_kinematics.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/compliance.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/controller.cpp
   ${CMAKE_CURRENT_LIST_DIR}/src/runner.cpp

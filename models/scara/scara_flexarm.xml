@@ -32,6 +32,9 @@
 <mujoco model="scara_flexarm">
   <compiler angle="radian" inertiafromgeom="false"/>
   <option gravity="0 0 -9.81"/>
+  <!-- room for the joint limits and a few contacts; MuJoCo's default (500 rows, 100
+       contacts) sizes a 10 MB arena that every new mjData clears -->
+  <size njmax="100" nconmax="20"/>
 
   <default>
     <geom contype="0" conaffinity="0" group="2" rgba="0.8 0.8 0.82 1"/>

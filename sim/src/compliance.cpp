@@ -6,6 +6,8 @@
 #include <limits>
 #include <numbers>
 
+#include "trajsim/sim/body_kinematics.hpp"
+
 namespace trajsim::sim {
 namespace {
 
@@ -31,7 +33,7 @@ std::string passive_names(const Robot& r) {
 
 // the dense mass matrix (armature included) at d's positions
 Eigen::MatrixXd mass_matrix(const mjModel* m, mjData* d) {
-  mj_kinematics(m, d);
+  body_kinematics(m, d);
   mj_comPos(m, d);
   mj_crb(m, d);
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> full(m->nv, m->nv);
@@ -54,7 +56,7 @@ StaticEquilibrium::StaticEquilibrium(Robot robot) : robot_(std::move(robot)) {
 void StaticEquilibrium::residual(mjData* d, Eigen::VectorXd& out) {
   const mjModel* m = robot_.model();
   // gravity: the bias force at zero velocity (cvel recomputed, so it is zero too)
-  mj_kinematics(m, d);
+  body_kinematics(m, d);
   mj_comPos(m, d);
   mj_comVel(m, d);
   mj_rne(m, d, 0, d->qfrc_bias);
@@ -131,7 +133,7 @@ std::optional<Error> RestPose::set(std::span<const double> q) {
   const auto& joints = robot_.joints();
   for (size_t i = 0; i < joints.size(); ++i) data_->qpos[joints[i].qpos_adr] = q[i];
   auto e = equilibrium_.solve(data_.get());
-  mj_kinematics(robot_.model(), data_.get());
+  body_kinematics(robot_.model(), data_.get());
   return e;
 }
 

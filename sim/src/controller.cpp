@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "trajsim/sim/body_kinematics.hpp"
+
 namespace trajsim::sim {
 namespace {
 
@@ -38,7 +40,7 @@ void PdGravityController::compute(const Reference& ref, std::span<const double> 
   mjData* d = data_.get();
   // gravity: the bias forces at zero velocity
   set_state(model_, rest_, d, q, zero_);
-  mj_kinematics(m, d);
+  body_kinematics(m, d);
   mj_comPos(m, d);
   mj_comVel(m, d);
   mj_rne(m, d, 0, d->qfrc_bias);
@@ -79,7 +81,7 @@ void ComputedTorqueController::compute(const Reference& ref, std::span<const dou
   }
   set_state(model_, rest_, d, q_mid_, qd_mid_);
   // position- and velocity-dependent quantities: M (with armature), bias, passive forces
-  mj_kinematics(m, d);
+  body_kinematics(m, d);
   mj_comPos(m, d);
   mj_crb(m, d);
   mj_comVel(m, d);

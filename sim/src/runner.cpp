@@ -17,6 +17,8 @@ constexpr std::pair<int, const char*> kFatalWarnings[] = {
     {mjWARN_BADQVEL, "bad number in qvel (the simulation diverged)"},
     {mjWARN_BADQACC, "bad number in qacc (instability: timestep too large or gains too high?)"},
     {mjWARN_BADCTRL, "bad number in ctrl (the controller produced NaN or inf)"},
+    {mjWARN_CNSTRFULL, "too many constraints for the model's <size njmax> (constraints were dropped)"},
+    {mjWARN_CONTACTFULL, "too many contacts for the model's <size nconmax> (contacts were dropped)"},
 };
 
 // MuJoCo prints warnings itself unless told otherwise; trajsim reports them as run errors

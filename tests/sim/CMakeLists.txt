@@ -13,6 +13,7 @@ set(sim_tests
   summary_test
   h5_recorder_test
   atomic_path_test
+  body_kinematics_test
   compliance_test
   oscillator_test
   renderer_test

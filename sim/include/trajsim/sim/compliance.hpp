@@ -78,8 +78,9 @@ class RestPose {
  public:
   explicit RestPose(const Robot& robot);
 
-  /// Puts the robot at rest at q (controlled joints, [rad] or [m]); kinematics
-  /// are up to date afterwards. Errors as StaticEquilibrium::solve.
+  /// Puts the robot at rest at q (controlled joints, [rad] or [m]); body poses and
+  /// site positions are up to date afterwards (body_kinematics.hpp: not the geoms).
+  /// Errors as StaticEquilibrium::solve.
   std::optional<Error> set(std::span<const double> q);
 
   /// The tool position [m] at the last set().

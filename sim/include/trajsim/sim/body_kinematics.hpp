@@ -1,0 +1,29 @@
+// Body kinematics: the poses the dynamics need, without the geoms.
+//
+// mj_kinematics computes every body's pose, then every geom's and every site's.
+// The dynamics (mj_comPos, mj_crb, mj_comVel, mj_rne) read only the bodies'
+// poses and the joints' axes and anchors, and the runner reads one site, the
+// tool; the geoms (a URDF's visual and collision meshes: most of the UR5's
+// kinematics time) are for contacts and pictures. A controller or a rest-pose
+// solve evaluates the dynamics once or more per control update, so it calls
+// this instead.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+namespace trajsim::sim {
+
+/// True when body_kinematics handles the model: hinge and slide joints only (no
+/// free or ball joint), no mocap body.
+bool body_kinematics_applies(const mjModel* m);
+
+/// What mj_kinematics computes for the bodies and joints, from d->qpos: xpos,
+/// xquat, xmat, xipos, ximat, xanchor, xaxis; and every site's site_xpos (not its
+/// site_xmat). Geom poses are left as they were. The same formulas as MuJoCo's,
+/// evaluated with its own mju_ functions in the same order, so the results equal
+/// mj_kinematics' bit for bit (tests/sim/body_kinematics_test.cpp checks this on
+/// every shipped model). A model body_kinematics_applies() refuses gets
+/// mj_kinematics itself.
+void body_kinematics(const mjModel* m, mjData* d);
+
+}  // namespace trajsim::sim
