@@ -1,5 +1,7 @@
 #include "trajsim/sim/body_kinematics.hpp"
 
+#include <algorithm>
+
 namespace trajsim::sim {
 
 bool body_kinematics_applies(const mjModel* m) {
@@ -12,7 +14,7 @@ bool body_kinematics_applies(const mjModel* m) {
   return true;
 }
 
-void body_kinematics(const mjModel* m, mjData* d) {
+void body_kinematics(const mjModel* m, mjData* d, Frames frames) {
   if (!body_kinematics_applies(m)) {
     mj_kinematics(m, d);
     return;
@@ -39,11 +41,14 @@ void body_kinematics(const mjModel* m, mjData* d) {
     for (int k = 0; k < m->body_jntnum[b]; ++k) {
       const int j = m->body_jntadr[b] + k;
       const int adr = m->jnt_qposadr[j];
-      mjtNum* axis = d->xaxis + 3 * j;
-      mjtNum* anchor = d->xanchor + 3 * j;
+      mjtNum axis[3], anchor[3];
       mju_rotVecQuat(axis, m->jnt_axis + 3 * j, quat);
       mju_rotVecQuat(anchor, m->jnt_pos + 3 * j, quat);
       mju_addTo3(anchor, pos);
+      if (frames == Frames::dynamics) {
+        std::copy_n(axis, 3, d->xaxis + 3 * j);
+        std::copy_n(anchor, 3, d->xanchor + 3 * j);
+      }
       const mjtNum displacement = d->qpos[adr] - m->qpos0[adr];
       if (m->jnt_type[j] == mjJNT_SLIDE) {
         mju_addToScl3(pos, axis, displacement);
@@ -56,10 +61,11 @@ void body_kinematics(const mjModel* m, mjData* d) {
       }
     }
     mju_normalize4(quat);
-    mju_copy4(d->xquat + 4 * b, quat);
-    mju_copy3(d->xpos + 3 * b, pos);
+    std::copy_n(quat, 4, d->xquat + 4 * b);
+    std::copy_n(pos, 3, d->xpos + 3 * b);
     mju_quat2Mat(d->xmat + 9 * b, quat);
 
+    if (frames != Frames::dynamics) continue;
     // the inertial frame
     mju_rotVecMat(d->xipos + 3 * b, m->body_ipos + 3 * b, d->xmat + 9 * b);
     mju_addTo3(d->xipos + 3 * b, d->xpos + 3 * b);

@@ -133,7 +133,7 @@ std::optional<Error> RestPose::set(std::span<const double> q) {
   const auto& joints = robot_.joints();
   for (size_t i = 0; i < joints.size(); ++i) data_->qpos[joints[i].qpos_adr] = q[i];
   auto e = equilibrium_.solve(data_.get());
-  body_kinematics(robot_.model(), data_.get());
+  body_kinematics(robot_.model(), data_.get(), Frames::poses);
   return e;
 }
 

@@ -56,7 +56,6 @@ ComputedTorqueController::ComputedTorqueController(Robot model, std::vector<doub
       rest_(model_),
       kp_(std::move(kp)),
       kd_(std::move(kd)),
-      acc_(model_.model()->nv, 0.0),
       force_(model_.model()->nv, 0.0),
       cmd_(model_.dof(), 0.0),
       q_mid_(model_.dof(), 0.0),
@@ -80,19 +79,19 @@ void ComputedTorqueController::compute(const Reference& ref, std::span<const dou
     qd_mid_[i] = qd[i] + cmd_[i] * h / 2;
   }
   set_state(model_, rest_, d, q_mid_, qd_mid_);
-  // position- and velocity-dependent quantities: M (with armature), bias, passive forces
+  // tau = M(q) qdd + c(q, qd) + g(q) - passive, as one recursive Newton-Euler pass with the
+  // commanded acceleration (no mass matrix formed: O(n) instead of mj_crb + mj_mulM's
+  // O(n^2)); the motors' armature, which MuJoCo adds to M's diagonal only, is added here
   body_kinematics(m, d);
   mj_comPos(m, d);
-  mj_crb(m, d);
   mj_comVel(m, d);
   mj_passive(m, d);
-  mj_rne(m, d, 0, d->qfrc_bias);
-  std::fill(acc_.begin(), acc_.end(), 0.0);
-  for (size_t i = 0; i < joints.size(); ++i) acc_[joints[i].dof_adr] = cmd_[i];
-  mj_mulM(m, d, force_.data(), acc_.data());
+  std::fill(d->qacc, d->qacc + m->nv, 0.0);
+  for (size_t i = 0; i < joints.size(); ++i) d->qacc[joints[i].dof_adr] = cmd_[i];
+  mj_rne(m, d, 1, force_.data());
   for (size_t i = 0; i < joints.size(); ++i) {
     const int v = joints[i].dof_adr;
-    tau[i] = force_[v] + d->qfrc_bias[v] - d->qfrc_passive[v];
+    tau[i] = force_[v] + m->dof_armature[v] * cmd_[i] - d->qfrc_passive[v];
   }
 }
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstring>
 #include <mutex>
+#include <utility>
 #include <vector>
 
 namespace trajsim::sim {
@@ -145,8 +146,14 @@ RunOutcome run_trajectory(const Robot& plant, const planners::JointTrajectory& t
         out.error = at_time(t, "interrupted");
         return out;
       }
-      traj.at(t, ref);
-      traj.at(t + control_period, next);
+      // the reference now and one control period ahead; the next update's "now" is this
+      // one's "ahead", evaluated at the same time ((k + control_every) timestep) to the bit
+      if (k == 0) {
+        traj.at(t, ref);
+      } else {
+        std::swap(ref, next);
+      }
+      traj.at(static_cast<double>(k + config.control_every) * config.timestep, next);
       for (size_t i = 0; i < n; ++i) {
         qdd_ff[i] = (next[i].v - ref[i].v) / control_period;
         q_ref[i] = ref[i].q;

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <random>
@@ -60,6 +61,14 @@ TEST_P(BodyKinematicsTest, EqualsMjKinematicsBitForBit) {
     ASSERT_TRUE(same_bits("xanchor", ours->xanchor, theirs->xanchor, 3 * m->njnt)) << "case " << c;
     ASSERT_TRUE(same_bits("xaxis", ours->xaxis, theirs->xaxis, 3 * m->njnt)) << "case " << c;
     ASSERT_TRUE(same_bits("site_xpos", ours->site_xpos, theirs->site_xpos, 3 * m->nsite)) << "case " << c;
+    // the poses alone: the same frames and sites
+    DataPtr poses = robot->make_data();
+    std::copy(ours->qpos, ours->qpos + m->nq, poses->qpos);
+    body_kinematics(m, poses.get(), Frames::poses);
+    ASSERT_TRUE(same_bits("xpos (poses)", poses->xpos, theirs->xpos, 3 * m->nbody)) << "case " << c;
+    ASSERT_TRUE(same_bits("xquat (poses)", poses->xquat, theirs->xquat, 4 * m->nbody)) << "case " << c;
+    ASSERT_TRUE(same_bits("xmat (poses)", poses->xmat, theirs->xmat, 9 * m->nbody)) << "case " << c;
+    ASSERT_TRUE(same_bits("site_xpos (poses)", poses->site_xpos, theirs->site_xpos, 3 * m->nsite)) << "case " << c;
   }
 }
 

@@ -17,13 +17,22 @@ namespace trajsim::sim {
 /// free or ball joint), no mocap body.
 bool body_kinematics_applies(const mjModel* m);
 
-/// What mj_kinematics computes for the bodies and joints, from d->qpos: xpos,
-/// xquat, xmat, xipos, ximat, xanchor, xaxis; and every site's site_xpos (not its
-/// site_xmat). Geom poses are left as they were. The same formulas as MuJoCo's,
-/// evaluated with its own mju_ functions in the same order, so the results equal
-/// mj_kinematics' bit for bit (tests/sim/body_kinematics_test.cpp checks this on
-/// every shipped model). A model body_kinematics_applies() refuses gets
-/// mj_kinematics itself.
-void body_kinematics(const mjModel* m, mjData* d);
+/// What body_kinematics computes.
+enum class Frames {
+  /// What the dynamics read: the bodies' frames (xpos, xquat, xmat) and inertial
+  /// frames (xipos, ximat), the joints' axes and anchors (xaxis, xanchor).
+  dynamics,
+  /// The bodies' frames only: where the bodies and sites are.
+  poses,
+};
+
+/// What mj_kinematics computes for the bodies and joints from d->qpos (the fields
+/// `frames` names), and every site's site_xpos (not its site_xmat). Geom poses,
+/// and the fields `frames` leaves out, are left as they were. The same formulas as
+/// MuJoCo's, evaluated with its own mju_ functions in the same order, so the
+/// results equal mj_kinematics' bit for bit (tests/sim/body_kinematics_test.cpp
+/// checks this on every shipped model). A model body_kinematics_applies() refuses
+/// gets mj_kinematics itself.
+void body_kinematics(const mjModel* m, mjData* d, Frames frames = Frames::dynamics);
 
 }  // namespace trajsim::sim

@@ -78,8 +78,8 @@ class RestPose {
  public:
   explicit RestPose(const Robot& robot);
 
-  /// Puts the robot at rest at q (controlled joints, [rad] or [m]); body poses and
-  /// site positions are up to date afterwards (body_kinematics.hpp: not the geoms).
+  /// Puts the robot at rest at q (controlled joints, [rad] or [m]); the body frames
+  /// and site positions are up to date afterwards (body_kinematics.hpp, Frames::poses).
   /// Errors as StaticEquilibrium::solve.
   std::optional<Error> set(std::span<const double> q);
 

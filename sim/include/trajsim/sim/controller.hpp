@@ -82,7 +82,7 @@ class ComputedTorqueController final : public Controller {
   DataPtr data_;
   StaticEquilibrium rest_;
   std::vector<double> kp_, kd_;
-  std::vector<double> acc_, force_;           // nv-sized scratch
+  std::vector<double> force_;                 // nv-sized scratch
   std::vector<double> cmd_, q_mid_, qd_mid_;  // dof-sized scratch
 };
 
