@@ -110,6 +110,86 @@ std::optional<Error> check_path_against_robot(const Scenario& s, const Robot& ro
   return std::nullopt;
 }
 
+// the scenario's disturbances for the runner: joints by index, per joint noise, the plant
+// with the changed payload (its compliance the plant's; kept alive in `changed`)
+std::optional<Error> prepare_disturbances(const Scenario& s, const Robot& compliant, RunDisturbances& out,
+                                          std::optional<Robot>& changed) {
+  const DisturbanceSpec& d = s.disturbances;
+  const size_t n = compliant.joints().size();
+  const std::string at = where(s) + ":";
+  if (d.sensor_noise) {
+    auto per_joint = [&](const std::vector<double>& v) {
+      return v.size() == 1 ? std::vector<double>(n, v[0]) : v;
+    };
+    const auto pos = per_joint(d.sensor_noise->position), vel = per_joint(d.sensor_noise->velocity);
+    // all zero: no noise at all (the run bit for bit as without the block)
+    auto any = [](const std::vector<double>& v) { return std::any_of(v.begin(), v.end(), [](double x) { return x > 0; }); };
+    if (any(pos) || any(vel)) {
+      out.position_noise = pos;
+      out.velocity_noise = vel;
+      out.seed = d.sensor_noise->seed;
+    }
+  }
+  const auto names = compliant.joint_names();
+  for (size_t i = 0; i < d.torque_impulses.size(); ++i) {
+    const TorqueImpulseSpec& p = d.torque_impulses[i];
+    const std::string key = "disturbances.torque_impulses[" + std::to_string(i) + "]";
+    int joint = p.joint;
+    if (!p.joint_name.empty()) {
+      const auto it = std::find(names.begin(), names.end(), p.joint_name);
+      if (it == names.end()) {
+        std::string list;
+        for (const auto& name : names) list += (list.empty() ? "" : ", ") + name;
+        return Error{at + std::to_string(p.line) + ": " + key + ".joint: '" + p.joint_name +
+                     "' is not a controlled joint (" + list + ")"};
+      }
+      joint = static_cast<int>(it - names.begin());
+    }
+    // a pulse shorter than a step and between two step starts would never act
+    if (first_step_at(p.time + p.duration, s.timestep) <= first_step_at(p.time, s.timestep)) {
+      return Error{at + std::to_string(p.line) + ": " + key + ".duration: " + format_number(p.duration) +
+                   " s from " + format_number(p.time) + " s contains no step start (timestep " +
+                   format_number(s.timestep) + " s): the pulse would never act"};
+    }
+    out.impulses.push_back(TorqueImpulse{joint, p.time, p.duration, p.torque});
+  }
+  if (d.payload_change) {
+    auto plant = compliant.with_payload(d.payload_change->mass);
+    if (!plant) {
+      return Error{at + std::to_string(d.payload_change->line) + ": disturbances.payload_change: " +
+                   plant.error().message};
+    }
+    changed = std::move(plant).value();
+    out.changed_plant = &*changed;
+    out.payload_time = d.payload_change->time;
+  }
+  return std::nullopt;
+}
+
+// what summary.json records of the disturbances, as the run applied them
+DisturbanceSummary describe_disturbances(const Scenario& s, const Robot& robot, const RunDisturbances& applied,
+                                         const RunOutcome& outcome) {
+  DisturbanceSummary out;
+  const DisturbanceSpec& d = s.disturbances;
+  if (d.sensor_noise) {
+    const size_t n = robot.joints().size();
+    auto per_joint = [&](const std::vector<double>& v) { return v.size() == 1 ? std::vector<double>(n, v[0]) : v; };
+    out.sensor_noise = DisturbanceSummary::Noise{per_joint(d.sensor_noise->position),
+                                                 per_joint(d.sensor_noise->velocity), d.sensor_noise->seed};
+  }
+  for (size_t i = 0; i < applied.impulses.size(); ++i) {
+    const TorqueImpulse& p = applied.impulses[i];
+    const long steps = i < outcome.impulse_steps.size() ? outcome.impulse_steps[i] : 0;
+    out.torque_impulses.push_back({p.joint, robot.joints()[p.joint].name, p.time, p.duration, p.torque, steps,
+                                   p.torque * static_cast<double>(steps) * s.timestep});
+  }
+  if (d.payload_change) {
+    out.payload_change =
+        DisturbanceSummary::PayloadChange{d.payload_change->time, d.payload_change->mass, outcome.payload_changed_at};
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<planners::Limits> scenario_limits(const Scenario& s, const Robot& robot) {
@@ -247,6 +327,9 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
   if (!compliant) return compliant.error();
   auto plant = compliant->with_payload(s.payload.mass);
   if (!plant) return Error{where(s) + ": payload: " + plant.error().message};
+  RunDisturbances disturbances;
+  std::optional<Robot> changed_plant;
+  if (auto e = prepare_disturbances(s, *compliant, disturbances, changed_plant)) return *e;
   // the plan
   std::optional<PathPlan> path_plan;
   if (s.cartesian) {
@@ -264,6 +347,14 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
   auto model = describe_model(*plant, s, goal_rest.deflection());
   if (!model) return Error{where(s) + ": " + model.error().message};
   if (auto e = check_timestep(s, *model)) return *e;
+  if (changed_plant) {
+    // a lighter payload raises the compliant plant's modes: the timestep must suit both
+    RestPose changed_rest(*changed_plant);
+    if (auto e = changed_rest.set(s.goal)) return Error{where(s) + ": disturbances.payload_change: goal: " + e->message};
+    auto changed_model = describe_model(*changed_plant, s, changed_rest.deflection());
+    if (!changed_model) return Error{where(s) + ": disturbances.payload_change: " + changed_model.error().message};
+    if (auto e = check_timestep(s, *changed_model)) return *e;
+  }
 
   MetricsConfig mc;
   mc.joints = robot->dof();
@@ -300,6 +391,7 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
   rc.control_every = static_cast<int>(std::lround(s.control_period / s.timestep));
   rc.hold = s.hold;
   rc.cancel = options.cancel;
+  rc.disturbances = disturbances;
   std::vector<SampleSink*> sinks = {&*metrics, recorder->get()};
   std::optional<PathDeviationAccumulator> deviation;
   std::optional<MeasuredJerkAccumulator> jerk;
@@ -333,6 +425,9 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
   if (deviation) report.summary.path = deviation->finish();
   if (path_plan) report.summary.planner = path_plan->report;
   if (jerk) report.summary.measured_jerk = jerk->finish();
+  if (s.disturbances.present) {
+    report.summary.disturbances = describe_disturbances(s, *robot, disturbances, outcome);
+  }
   if (auto e = (*recorder)->finish()) return *e;
   if (auto e = write_file_atomic((fs::path(out_dir) / "summary.json").string(), summary_text(report.summary) + "\n")) {
     return *e;

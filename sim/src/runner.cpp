@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cstring>
 #include <mutex>
+#include <numbers>
+#include <random>
 #include <vector>
 
 namespace trajsim::sim {
@@ -28,7 +30,45 @@ std::string at_time(double t, const std::string& why) {
   return buf + why;
 }
 
+// standard normal variates in pairs: Box–Muller on two 53-bit uniforms of a mt19937_64
+// (the same on every standard library, unlike std::normal_distribution)
+class GaussianPairs {
+ public:
+  explicit GaussianPairs(std::uint64_t seed) : gen_(seed) {}
+  std::pair<double, double> next() {
+    const double u1 = 1.0 - uniform();  // in (0, 1]: the log is finite
+    const double u2 = uniform();
+    const double r = std::sqrt(-2.0 * std::log(u1));
+    const double a = 2.0 * std::numbers::pi * u2;
+    return {r * std::cos(a), r * std::sin(a)};
+  }
+
+ private:
+  double uniform() { return static_cast<double>(gen_() >> 11) * 0x1.0p-53; }
+  std::mt19937_64 gen_;
+};
+
+// first_step_at, capped past the run's end
+long step_at(double t, double h, long total_steps) {
+  return static_cast<long>(std::min(first_step_at(t, h), static_cast<double>(total_steps + 1)));
+}
+
+// a copy of the model carrying the run's timestep and integrator, deleted with the guard
+struct ModelGuard {
+  mjModel* p = nullptr;
+  ~ModelGuard() { mj_deleteModel(p); }
+};
+
+mjModel* stepping_copy(const mjModel* m, const RunConfig& config, ModelGuard& guard) {
+  guard.p = mj_copyModel(nullptr, m);
+  guard.p->opt.timestep = config.timestep;
+  guard.p->opt.integrator = config.integrator;
+  return guard.p;
+}
+
 }  // namespace
+
+double first_step_at(double t, double timestep) { return std::ceil(t / timestep - 1e-9); }
 
 Eigen::Vector3d tool_of_state(const Robot& robot, mjData* scratch, const mjData* d) {
   const int nq = robot.model()->nq;
@@ -57,13 +97,8 @@ RunOutcome run_trajectory(const Robot& plant, const planners::JointTrajectory& t
   // the run's own state, and a copy of the model carrying the run's timestep
   DataPtr data = plant.make_data();
   mjData* d = data.get();
-  mjModel* stepping = mj_copyModel(nullptr, m);
-  stepping->opt.timestep = config.timestep;
-  stepping->opt.integrator = config.integrator;
-  struct ModelGuard {
-    mjModel* p;
-    ~ModelGuard() { mj_deleteModel(p); }
-  } guard{stepping};
+  ModelGuard guard, changed_guard;
+  mjModel* stepping = stepping_copy(m, config, guard);
 
   // start at rest on the trajectory's start: passive joints at their static deflection,
   // so a compliant robot starts in equilibrium instead of with a spurious transient
@@ -91,6 +126,34 @@ RunOutcome run_trajectory(const Robot& plant, const planners::JointTrajectory& t
   const Reference reference{q_ref, qd_ref, qdd_ref, qdd_ff, control_period};
   const double t_end = traj.duration() + config.hold;
   const long total_steps = static_cast<long>(std::ceil(t_end / config.timestep - 1e-9));
+
+  // disturbances: encoder noise, force pulses (steps [begin, end)), the step the payload changes
+  const RunDisturbances& dist = config.disturbances;
+  const bool noisy = !dist.position_noise.empty() || !dist.velocity_noise.empty();
+  const std::vector<double> pos_std = dist.position_noise.empty() ? std::vector<double>(n) : dist.position_noise;
+  const std::vector<double> vel_std = dist.velocity_noise.empty() ? std::vector<double>(n) : dist.velocity_noise;
+  if (pos_std.size() != n || vel_std.size() != n) throw std::logic_error("run_trajectory: noise per joint expected");
+  GaussianPairs noise(dist.seed);
+  std::vector<double> q_read(n), qd_read(n);
+  const std::span<const double> q_in = noisy ? q_read : q, qd_in = noisy ? qd_read : qd;
+  const bool pulsed = !dist.impulses.empty();
+  std::vector<std::pair<long, long>> pulse_steps;
+  for (const auto& p : dist.impulses) {
+    if (p.joint < 0 || p.joint >= static_cast<int>(n)) throw std::logic_error("run_trajectory: impulse joint");
+    pulse_steps.emplace_back(step_at(p.time, config.timestep, total_steps),
+                             step_at(p.time + p.duration, config.timestep, total_steps));
+  }
+  out.impulse_steps.assign(dist.impulses.size(), 0);
+  long change_step = -1;
+  mjModel* changed = nullptr;
+  if (dist.changed_plant != nullptr) {
+    const mjModel* c = dist.changed_plant->model();
+    if (c->nq != m->nq || c->nv != m->nv || c->nu != m->nu || c->nbody != m->nbody) {
+      throw std::logic_error("run_trajectory: the changed plant's structure differs");
+    }
+    changed = stepping_copy(c, config, changed_guard);
+    change_step = step_at(dist.payload_time, config.timestep, total_steps);
+  }
   // one fatal warning or non-finite position ends the run at time t
   auto trouble = [&](double t) {
     for (const auto& [w, why] : kFatalWarnings) {
@@ -154,7 +217,15 @@ RunOutcome run_trajectory(const Robot& plant, const planners::JointTrajectory& t
         q[i] = d->qpos[joints[i].qpos_adr];
         qd[i] = d->qvel[joints[i].dof_adr];
       }
-      controller.compute(reference, q, qd, tau);
+      if (noisy) {
+        // what the encoders read: the true state plus white noise
+        for (size_t i = 0; i < n; ++i) {
+          const auto [zq, zqd] = noise.next();
+          q_read[i] = pos_std[i] > 0 ? q[i] + pos_std[i] * zq : q[i];
+          qd_read[i] = vel_std[i] > 0 ? qd[i] + vel_std[i] * zqd : qd[i];
+        }
+      }
+      controller.compute(reference, q_in, qd_in, tau);
       for (size_t i = 0; i < n; ++i) {
         const double limit = joints[i].effort_limit;
         saturated[i] = std::abs(tau[i]) > limit;
@@ -175,6 +246,20 @@ RunOutcome run_trajectory(const Robot& plant, const planners::JointTrajectory& t
       }
     }
     const bool last = k == total_steps;
+    if (pulsed && !last) {
+      // the force pulses acting on this step
+      for (const auto& p : dist.impulses) d->qfrc_applied[joints[p.joint].dof_adr] = 0;
+      for (size_t i = 0; i < dist.impulses.size(); ++i) {
+        if (k < pulse_steps[i].first || k >= pulse_steps[i].second) continue;
+        d->qfrc_applied[joints[dist.impulses[i].joint].dof_adr] += dist.impulses[i].torque;
+        ++out.impulse_steps[i];
+      }
+    }
+    if (k == change_step && !last) {
+      // the payload changes: the same data steps on the changed model from here
+      stepping = changed;
+      out.payload_changed_at = t;
+    }
     if (last || !unrolled || state_is_bad()) {
       // the tool from the kinematics alone, then the library's own step
       if (control) {

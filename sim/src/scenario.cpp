@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -286,6 +288,88 @@ Err read_render(const Reader& r, const YAML::Node& n, RenderSpec& v) {
   return std::nullopt;
 }
 
+// sensor noise, torque pulses, a payload change: each checked against its rule
+Err read_disturbances(const Reader& r, const YAML::Node& n, DisturbanceSpec& d) {
+  if (auto e = r.known_keys(n, "disturbances", {"sensor_noise", "torque_impulses", "payload_change"})) return e;
+  d.present = true;
+  auto non_negative = [&](const YAML::Node& v, const std::string& path, double& out) -> Err {
+    if (auto e = r.number(v, path, out)) return e;
+    if (out < 0) return r.error(v, path, format_number(out) + " must not be negative");
+    return std::nullopt;
+  };
+  if (present(n["sensor_noise"])) {
+    const YAML::Node sn = n["sensor_noise"];
+    if (auto e = r.known_keys(sn, "disturbances.sensor_noise", {"position", "velocity", "seed"})) return e;
+    SensorNoiseSpec noise;
+    noise.line = sn.Mark().line + 1;
+    for (auto [key, dst] : {std::pair{"position", &noise.position}, {"velocity", &noise.velocity}}) {
+      if (!present(sn[key])) continue;
+      const std::string path = std::string("disturbances.sensor_noise.") + key;
+      if (auto e = r.numbers(sn[key], path, *dst)) return e;
+      for (double x : *dst) {
+        if (x < 0) return r.error(sn[key], path, format_number(x) + " must not be negative (a standard deviation)");
+      }
+    }
+    if (present(sn["seed"])) {
+      // digits only: yaml-cpp would wrap "-1" around into an unsigned
+      const YAML::Node seed = sn["seed"];
+      const std::string path = "disturbances.sensor_noise.seed";
+      const std::string digits = seed.IsScalar() ? seed.Scalar() : "";
+      const bool ok = !digits.empty() && digits.size() <= 19 &&
+                      std::all_of(digits.begin(), digits.end(), [](unsigned char c) { return std::isdigit(c) != 0; });
+      if (!ok) return r.error(seed, path, "'" + digits + "' must be a whole number in [0, 10^19)");
+      noise.seed = std::stoull(digits);
+    }
+    d.sensor_noise = noise;
+  }
+  if (present(n["torque_impulses"])) {
+    const YAML::Node list = n["torque_impulses"];
+    if (!list.IsSequence()) return r.error(list, "disturbances.torque_impulses", "expected a list of pulses");
+    for (size_t i = 0; i < list.size(); ++i) {
+      const YAML::Node p = list[i];
+      const std::string path = "disturbances.torque_impulses[" + std::to_string(i) + "]";
+      if (auto e = r.known_keys(p, path, {"joint", "time", "duration", "torque"})) return e;
+      TorqueImpulseSpec pulse;
+      pulse.line = p.Mark().line + 1;
+      for (const char* key : {"joint", "time", "duration", "torque"}) {
+        if (!present(p[key])) return r.error(p, path + "." + key, "missing");
+      }
+      // the joint: an index, or a name resolved when the robot is loaded
+      const YAML::Node j = p["joint"];
+      if (!j.IsScalar()) return r.error(j, path + ".joint", "expected a joint index (0-based) or a joint name");
+      const std::string jt = j.Scalar();
+      if (!jt.empty() && std::all_of(jt.begin(), jt.end(), [](unsigned char c) { return std::isdigit(c) != 0; })) {
+        if (jt.size() > 4) return r.error(j, path + ".joint", jt + " is not a joint index");
+        pulse.joint = std::stoi(jt);
+      } else {
+        double x;
+        if (!r.number(j, path + ".joint", x)) {
+          return r.error(j, path + ".joint", jt + " is not a joint index (a whole number >= 0) or name");
+        }
+        pulse.joint_name = jt;
+      }
+      if (auto e = non_negative(p["time"], path + ".time", pulse.time)) return e;
+      if (auto e = r.positive(p["duration"], path + ".duration", pulse.duration)) return e;
+      if (auto e = r.number(p["torque"], path + ".torque", pulse.torque)) return e;
+      d.torque_impulses.push_back(pulse);
+    }
+  }
+  if (present(n["payload_change"])) {
+    const YAML::Node pc = n["payload_change"];
+    const std::string path = "disturbances.payload_change";
+    if (auto e = r.known_keys(pc, path, {"time", "mass"})) return e;
+    PayloadChangeSpec change;
+    change.line = pc.Mark().line + 1;
+    for (const char* key : {"time", "mass"}) {
+      if (!present(pc[key])) return r.error(pc, path + "." + key, "missing");
+    }
+    if (auto e = non_negative(pc["time"], path + ".time", change.time)) return e;
+    if (auto e = non_negative(pc["mass"], path + ".mass", change.mass)) return e;
+    d.payload_change = change;
+  }
+  return std::nullopt;
+}
+
 // three numbers [x, y, z]
 Err vector3(const Reader& r, const YAML::Node& n, const std::string& path, Eigen::Vector3d& out) {
   std::vector<double> v;
@@ -415,8 +499,8 @@ namespace {
 Result<Scenario> read_scenario(const Reader& r, const YAML::Node& root, const std::string& text,
                                const std::string& source, const std::string& base_dir) {
   if (auto e = r.known_keys(root, "", {"name", "robot", "start", "goal", "path", "profile", "controller",
-                                       "payload", "compliance", "render", "timestep", "control_period", "hold", "band",
-                                       "checks"})) {
+                                       "payload", "compliance", "disturbances", "render", "timestep", "control_period",
+                                       "hold", "band", "checks"})) {
     return *e;
   }
   Scenario s;
@@ -476,6 +560,10 @@ Result<Scenario> read_scenario(const Reader& r, const YAML::Node& root, const st
 
   if (present(root["compliance"])) {
     if (auto e = read_compliance(r, root["compliance"], s.compliance)) return *e;
+  }
+
+  if (present(root["disturbances"])) {
+    if (auto e = read_disturbances(r, root["disturbances"], s.disturbances)) return *e;
   }
 
   if (present(root["render"])) {
@@ -549,6 +637,24 @@ std::optional<Error> check_against_robot(const Scenario& s, int joints, const st
   if (auto e = count("profile.jmax", s.profile.jmax.size(), true)) return e;
   if (auto e = count("controller.kp", s.controller.kp.size(), true)) return e;
   if (auto e = count("controller.kd", s.controller.kd.size(), true)) return e;
+  // the disturbances: per joint lists, joint indices (names are resolved with the robot)
+  const std::string at = src + ":";
+  if (const auto& noise = s.disturbances.sensor_noise) {
+    for (auto [key, v] : {std::pair{"position", &noise->position}, {"velocity", &noise->velocity}}) {
+      if (v->size() > 1 && v->size() != static_cast<size_t>(joints)) {
+        return Error{at + std::to_string(noise->line) + ": disturbances.sensor_noise." + key + ": " +
+                     std::to_string(v->size()) + " values for a robot with " + std::to_string(joints) + " joints"};
+      }
+    }
+  }
+  for (size_t i = 0; i < s.disturbances.torque_impulses.size(); ++i) {
+    const auto& p = s.disturbances.torque_impulses[i];
+    if (p.joint_name.empty() && p.joint >= joints) {
+      return Error{at + std::to_string(p.line) + ": disturbances.torque_impulses[" + std::to_string(i) +
+                   "].joint: " + std::to_string(p.joint) + " is out of range: the robot has " +
+                   std::to_string(joints) + " controlled joints (0 to " + std::to_string(joints - 1) + ")"};
+    }
+  }
   for (int i = 0; i < joints; ++i) {
     for (auto [key, v] : {std::pair{"start", s.start[i]}, {"goal", s.goal[i]}}) {
       if (v < lower[i] || v > upper[i]) {

@@ -132,6 +132,16 @@ class Reader {
     return out;
   }
 
+  // a whole number >= 0 (counts, indices, a seed)
+  std::uint64_t whole(const J& obj, const std::string& parent, const char* key) {
+    const J* v = get(obj, parent, key);
+    if (v == nullptr) return 0;
+    if (v->is_number_unsigned()) return v->template get<std::uint64_t>();
+    if (v->is_number_integer() && v->template get<std::int64_t>() >= 0) return v->template get<std::uint64_t>();
+    mistyped(join(parent, key), "a whole number >= 0", *v);
+    return 0;
+  }
+
   std::vector<std::string> strings(const J& obj, const std::string& parent, const char* key) {
     const J* v = get(obj, parent, key);
     if (v == nullptr) return {};
@@ -276,6 +286,44 @@ Result<Summary> read_summary(const J& j) {
     s.measured_jerk = MeasuredJerk{r.numbers(mj, "measured_jerk", "peak"), r.numbers(mj, "measured_jerk", "integral")};
   }
 
+  if (j.is_object() && j.contains("disturbances")) {
+    const J& di = r.group(j, "disturbances");
+    DisturbanceSummary d;
+    if (const J* sn = r.get(di, "disturbances", "sensor_noise"); sn != nullptr && !sn->is_null()) {
+      const std::string at = "disturbances.sensor_noise";
+      DisturbanceSummary::Noise noise;
+      noise.position = r.numbers(*sn, at, "position");
+      noise.velocity = r.numbers(*sn, at, "velocity");
+      noise.seed = r.whole(*sn, at, "seed");
+      d.sensor_noise = std::move(noise);
+    }
+    if (const J* ti = r.get(di, "disturbances", "torque_impulses"); ti != nullptr) {
+      if (!ti->is_array()) r.error = Error{"disturbances.torque_impulses: expected an array"};
+      for (std::size_t i = 0; ti->is_array() && i < ti->size(); ++i) {
+        const std::string at = "disturbances.torque_impulses[" + std::to_string(i) + "]";
+        const J& e = (*ti)[i];
+        DisturbanceSummary::Impulse p;
+        p.joint = static_cast<int>(r.whole(e, at, "joint"));
+        p.name = r.text(e, at, "name");
+        p.time = r.number(e, at, "time");
+        p.duration = r.number(e, at, "duration");
+        p.torque = r.number(e, at, "torque");
+        p.steps = static_cast<long>(r.whole(e, at, "steps"));
+        p.impulse = r.number(e, at, "impulse");
+        d.torque_impulses.push_back(std::move(p));
+      }
+    }
+    if (const J* pc = r.get(di, "disturbances", "payload_change"); pc != nullptr && !pc->is_null()) {
+      const std::string at = "disturbances.payload_change";
+      DisturbanceSummary::PayloadChange c;
+      c.time = r.number(*pc, at, "time");
+      c.mass = r.number(*pc, at, "mass");
+      c.applied_at = r.optional_number(*pc, at, "applied_at");
+      d.payload_change = c;
+    }
+    s.disturbances = std::move(d);
+  }
+
   // one entry per joint everywhere
   if (!r.error) {
     const auto& ref = s.tracking.joint_rms;
@@ -288,6 +336,12 @@ Result<Summary> read_summary(const J& j) {
       r.same_length(s.planner->peak_velocity, "planner.peak_velocity", ref, "tracking.joint_rms");
       r.same_length(s.planner->peak_acceleration, "planner.peak_acceleration", ref, "tracking.joint_rms");
       r.same_length(s.planner->peak_jerk, "planner.peak_jerk", ref, "tracking.joint_rms");
+    }
+    if (s.disturbances && s.disturbances->sensor_noise) {
+      r.same_length(s.disturbances->sensor_noise->position, "disturbances.sensor_noise.position", ref,
+                    "tracking.joint_rms");
+      r.same_length(s.disturbances->sensor_noise->velocity, "disturbances.sensor_noise.velocity", ref,
+                    "tracking.joint_rms");
     }
     if (s.measured_jerk) {
       r.same_length(s.measured_jerk->peak, "measured_jerk.peak", ref, "tracking.joint_rms");
@@ -483,6 +537,36 @@ ordered_json to_json(const Summary& s) {
     ordered_json& mj = j["measured_jerk"];
     mj["peak"] = numbers(s.measured_jerk->peak);
     mj["integral"] = numbers(s.measured_jerk->integral);
+  }
+  if (s.disturbances) {
+    const DisturbanceSummary& d = *s.disturbances;
+    ordered_json& di = j["disturbances"];
+    di["sensor_noise"] = nullptr;
+    if (d.sensor_noise) {
+      ordered_json& sn = di["sensor_noise"];
+      sn["position"] = numbers(d.sensor_noise->position);
+      sn["velocity"] = numbers(d.sensor_noise->velocity);
+      sn["seed"] = d.sensor_noise->seed;
+    }
+    ordered_json& ti = di["torque_impulses"] = ordered_json::array();
+    for (const auto& p : d.torque_impulses) {
+      ordered_json e;
+      e["joint"] = p.joint;
+      e["name"] = p.name;
+      e["time"] = number(p.time);
+      e["duration"] = number(p.duration);
+      e["torque"] = number(p.torque);
+      e["steps"] = p.steps;
+      e["impulse"] = number(p.impulse);
+      ti.push_back(std::move(e));
+    }
+    di["payload_change"] = nullptr;
+    if (d.payload_change) {
+      ordered_json& pc = di["payload_change"];
+      pc["time"] = number(d.payload_change->time);
+      pc["mass"] = number(d.payload_change->mass);
+      pc["applied_at"] = number(d.payload_change->applied_at);
+    }
   }
   return j;
 }

@@ -2,8 +2,11 @@
 #pragma once
 
 #include <atomic>
+#include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "trajsim/planners/joint_trajectory.hpp"
 #include "trajsim/sim/compliance.hpp"
@@ -12,6 +15,35 @@
 #include "trajsim/sim/sample.hpp"
 
 namespace trajsim::sim {
+
+/// A rectangular generalized force on one controlled joint (scenario.hpp,
+/// TorqueImpulseSpec, for the exact rule of which steps it acts on).
+struct TorqueImpulse {
+  int joint = 0;        //!< index of the controlled joint
+  double time = 0;      //!< start [s]
+  double duration = 0;  //!< [s]
+  double torque = 0;    //!< [N·m] or [N], added to mjData::qfrc_applied of the joint's dof
+};
+
+/// Faults injected into a run; the default injects none and leaves the run
+/// bit for bit as without it.
+struct RunDisturbances {
+  /// Per joint standard deviation of the encoder noise [rad] or [m], and [rad/s]
+  /// or [m/s]; empty: no noise. At each control update joint i's reading is
+  /// q_i + position_i z and qd_i + velocity_i z', z and z' the two normal variates
+  /// of one Box–Muller transform of two uniform draws of a std::mt19937_64 seeded
+  /// with `seed` (own transform, not std::normal_distribution, whose algorithm the
+  /// standard library chooses), joints in order. Only the controller sees it.
+  std::vector<double> position_noise, velocity_noise;
+  std::uint64_t seed = 0;
+  /// Generalized-force pulses on the plant, unknown to the controller.
+  std::vector<TorqueImpulse> impulses;
+  /// When set, the plant's model from the first step starting at or after
+  /// payload_time: the same structure as the plant (Robot::with_payload of it),
+  /// so the run's mjData carries on. The reference stays the original plant's.
+  const Robot* changed_plant = nullptr;
+  double payload_time = 0;  //!< [s]
+};
 
 /// How a run is stepped.
 struct RunConfig {
@@ -25,6 +57,8 @@ struct RunConfig {
   /// When set and it turns true, the run stops at its next control update with
   /// ok = false and cancelled = true (an interrupted sweep). Read, never written.
   const std::atomic<bool>* cancel = nullptr;
+  /// Sensor noise, torque pulses, a payload change; none by default.
+  RunDisturbances disturbances;
 };
 
 /// How a run ended.
@@ -35,6 +69,11 @@ struct RunOutcome {
   long steps = 0;                 //!< physics steps taken
   long samples = 0;               //!< samples streamed (one per control update)
   bool cancelled = false;         //!< stopped by RunConfig::cancel (then ok = false)
+  /// Per RunDisturbances::impulses entry, the physics steps it acted on.
+  std::vector<long> impulse_steps;
+  /// The start time of the first step with the changed payload [s]; unset when
+  /// there is none or the run ended before it.
+  std::optional<double> payload_changed_at;
 };
 
 /// Simulates the move and the hold window: physics every timestep, the controller
@@ -47,9 +86,14 @@ struct RunOutcome {
 /// the tracking of the motors, not the sag. No rest at the start (springs too
 /// soft for gravity) ends the run at t = 0 with ok = false. MuJoCo warnings
 /// (bad qacc, singular inertia, bad numbers) and non-finite states end the run
-/// with ok = false, the time and the reason.
+/// with ok = false, the time and the reason. RunConfig::disturbances injects faults
+/// (see RunDisturbances); Sample::q and qd stay the true state under sensor noise.
 RunOutcome run_trajectory(const Robot& plant, const planners::JointTrajectory& traj, Controller& controller,
                           const RunConfig& config, std::span<SampleSink* const> sinks);
+
+/// The first physics step k whose start k * timestep is at or after t [s], within
+/// 1e-9 timestep: the step a disturbance starting at t first acts on.
+double first_step_at(double t, double timestep);
 
 /// The tool position [m] at joint position q (controlled joints; other joints where the
 /// scratch data has them, qpos0 for a fresh one: a compliant robot undeflected),

@@ -5,6 +5,7 @@
 // every other quantity is SI.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -77,6 +78,54 @@ struct ComplianceSpec {
   std::vector<JointComplianceSpec> joints;
 };
 
+/// Zero-mean Gaussian white noise on what the controller reads
+/// (`disturbances.sensor_noise`): at every control update each controlled joint's
+/// encoder position and velocity get an independent draw. The recorded samples
+/// keep the true state.
+struct SensorNoiseSpec {
+  int line = 0;                   //!< line in the scenario file, for messages
+  /// Standard deviation [rad] or [m], >= 0: one value for every joint, or one per joint.
+  std::vector<double> position{0.0};
+  /// Standard deviation [rad/s] or [m/s], >= 0, as `position`.
+  std::vector<double> velocity{0.0};
+  /// Seed of the noise generator: the same seed gives the same run, bit for bit.
+  std::uint64_t seed = 0;
+};
+
+/// A rectangular generalized-force pulse on one controlled joint
+/// (`disturbances.torque_impulses[i]`), added to the plant (mjData::qfrc_applied)
+/// and unknown to the controller. It acts on the physics steps k whose start time
+/// t_k = k timestep lies in [time, time + duration), both ends compared with a
+/// tolerance of 1e-9 timestep (so that times on the step grid land on it): a
+/// 10 ms pulse at 1 ms steps acts on exactly 10 steps, whatever the rounding.
+struct TorqueImpulseSpec {
+  int line = 0;            //!< line in the scenario file, for messages
+  int joint = -1;          //!< index of the controlled joint (0-based), or -1 when given by name
+  std::string joint_name;  //!< the joint's name when given by name (resolved against the robot)
+  double time = 0;         //!< start [s], >= 0
+  double duration = 0;     //!< [s], > 0
+  double torque = 0;       //!< [N·m] or [N], finite
+};
+
+/// The plant's payload becomes `mass` at `time` (`disturbances.payload_change`):
+/// from the first physics step starting at or after it (same tolerance as
+/// TorqueImpulseSpec) the plant steps with a point mass of `mass` at the tool site
+/// instead of `payload.mass`. The controller keeps believing
+/// controller.payload_mass, and the reference (its tool position) knows nothing of it.
+struct PayloadChangeSpec {
+  int line = 0;      //!< line in the scenario file, for messages
+  double time = 0;   //!< [s], >= 0
+  double mass = 0;   //!< [kg], >= 0, replacing payload.mass
+};
+
+/// Faults to compare controllers under (`disturbances:`); every part optional.
+struct DisturbanceSpec {
+  bool present = false;  //!< the scenario has a `disturbances:` block
+  std::optional<SensorNoiseSpec> sensor_noise;
+  std::vector<TorqueImpulseSpec> torque_impulses;
+  std::optional<PayloadChangeSpec> payload_change;
+};
+
 /// How `--render` films the runs (`render:`); the command line overrides the
 /// size and the rate. See render_run.hpp for what each camera mode does.
 struct RenderSpec {
@@ -121,6 +170,7 @@ struct Scenario {
   ControllerSpec controller;
   PayloadSpec payload;
   ComplianceSpec compliance;
+  DisturbanceSpec disturbances;
   RenderSpec render;
   double timestep = 0.001;        //!< physics step [s]
   double control_period = 0.001;  //!< controller update period [s], a multiple of timestep
@@ -137,7 +187,8 @@ Result<Scenario> load_scenario(const std::string& path);
 Result<Scenario> parse_scenario(const std::string& text, const std::string& source,
                                 const std::string& base_dir = ".");
 
-/// Checks what needs the robot: joint counts, gains, limits within the joint limits.
+/// Checks what needs the robot: joint counts, gains, limits within the joint limits,
+/// the disturbances' joint indices and per-joint lists.
 /// `joints` is the robot's dof; `lower`/`upper` its position limits.
 std::optional<Error> check_against_robot(const Scenario& s, int joints, const std::vector<double>& lower,
                                          const std::vector<double>& upper);

@@ -10,6 +10,7 @@
 // there means the simulation fed NaN or inf into the metrics.
 #pragma once
 
+#include <cstdint>
 #include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
@@ -88,6 +89,41 @@ struct PlannerSummary {
   bool operator==(const PlannerSummary&) const = default;
 };
 
+/// "disturbances": the faults the run was put under (scenario `disturbances:`,
+/// scenario.hpp), as applied.
+struct DisturbanceSummary {
+  /// "sensor_noise": the encoder noise's standard deviations, per joint.
+  struct Noise {
+    std::vector<double> position;  //!< [rad] or [m]
+    std::vector<double> velocity;  //!< [rad/s] or [m/s]
+    std::uint64_t seed = 0;
+    bool operator==(const Noise&) const = default;
+  };
+  /// One entry of "torque_impulses".
+  struct Impulse {
+    int joint = 0;       //!< controlled joint index
+    std::string name;    //!< its name
+    double time = 0;     //!< start [s]
+    double duration = 0; //!< [s], as given
+    double torque = 0;   //!< [N·m] or [N]
+    long steps = 0;      //!< physics steps it acted on
+    double impulse = 0;  //!< torque * steps * timestep [N·m·s] or [N·s]: what the plant received
+    bool operator==(const Impulse&) const = default;
+  };
+  /// "payload_change".
+  struct PayloadChange {
+    double time = 0;                    //!< [s], as given
+    double mass = 0;                    //!< [kg], the payload from then on
+    std::optional<double> applied_at;   //!< start of the first step with it [s]; null: the run ended before
+    bool operator==(const PayloadChange&) const = default;
+  };
+  std::optional<Noise> sensor_noise;      //!< null when not given
+  std::vector<Impulse> torque_impulses;   //!< empty when none
+  std::optional<PayloadChange> payload_change;  //!< null when not given
+
+  bool operator==(const DisturbanceSummary&) const = default;
+};
+
 /// The contents of summary.json; units SI (see the metric groups for each field).
 struct Summary {
   /// Scenario name.
@@ -119,6 +155,8 @@ struct Summary {
   std::optional<PlannerSummary> planner;
   /// "measured_jerk": the simulated joints' jerk over the move; path scenarios only.
   std::optional<MeasuredJerk> measured_jerk;
+  /// "disturbances": scenarios with a `disturbances:` block only.
+  std::optional<DisturbanceSummary> disturbances;
 
   bool operator==(const Summary&) const = default;
 };
@@ -143,7 +181,7 @@ nlohmann::ordered_json to_json(const Summary& s);
 std::string summary_text(const Summary& s);
 
 /// Reads a Summary back. Every DESIGN key is required except "model", "path",
-/// "planner" and "measured_jerk" (when present, all their keys are); unknown keys are ignored; errors name the key path and the problem, e.g.
+/// "planner", "measured_jerk" and "disturbances" (when present, all their keys are); unknown keys are ignored; errors name the key path and the problem, e.g.
 /// "settling.time: missing", "torque.peak[1]: expected a number, got string",
 /// "torque.rms: 2 entries, expected 3 (as torque.peak)".
 Result<Summary> summary_from_json(const nlohmann::json& j);
