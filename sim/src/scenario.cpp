@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -311,14 +312,15 @@ Err read_disturbances(const Reader& r, const YAML::Node& n, DisturbanceSpec& d) 
       }
     }
     if (present(sn["seed"])) {
-      // digits only: yaml-cpp would wrap "-1" around into an unsigned
+      // digits only (from_chars takes no sign): yaml-cpp would wrap "-1" around into an unsigned
       const YAML::Node seed = sn["seed"];
       const std::string path = "disturbances.sensor_noise.seed";
       const std::string digits = seed.IsScalar() ? seed.Scalar() : "";
-      const bool ok = !digits.empty() && digits.size() <= 19 &&
-                      std::all_of(digits.begin(), digits.end(), [](unsigned char c) { return std::isdigit(c) != 0; });
-      if (!ok) return r.error(seed, path, "'" + digits + "' must be a whole number in [0, 10^19)");
-      noise.seed = std::stoull(digits);
+      const char* end = digits.data() + digits.size();
+      const auto [stop, ec] = std::from_chars(digits.data(), end, noise.seed);
+      if (digits.empty() || ec != std::errc() || stop != end) {
+        return r.error(seed, path, "'" + digits + "' must be a whole number in [0, 2^64)");
+      }
     }
     d.sensor_noise = noise;
   }

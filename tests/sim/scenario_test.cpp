@@ -113,7 +113,7 @@ TEST(ScenarioTest, ErrorsNameFileLineAndKeyPath) {
   const std::string base = kMinimal;
   EXPECT_EQ(error_of(base + "vmaxx: 3\n"),
             "s.yaml:6: vmaxx: unknown key (known here: name, robot, start, goal, path, profile, controller, payload, "
-            "compliance, render, timestep, control_period, hold, band, checks)");
+            "compliance, disturbances, render, timestep, control_period, hold, band, checks)");
   EXPECT_EQ(error_of("robot: a.xml\nstart: [0]\ngoal: [1]\nprofile: {type: quintic, vmaxx: 1}\ncontroller: {kp: 1, kd: 1}\n"),
             "s.yaml:4: profile.vmaxx: unknown key (known here: type, duration, vmax, amax, jmax, weight_time, "
             "weight_jerk)");
@@ -185,6 +185,105 @@ TEST(ScenarioTest, ComplianceBlock) {
   EXPECT_EQ(*o->compliance.frequency_hz, 4.0);
   EXPECT_EQ(*o->compliance.damping_ratio, 0.02);
   EXPECT_FALSE(parse_scenario(kMinimal, "s.yaml")->compliance.present);
+}
+
+TEST(ScenarioTest, DisturbancesBlock) {
+  const std::string yaml = std::string(kMinimal) + R"(disturbances:
+  sensor_noise:
+    position: [1.0e-4, 2.0e-4]
+    velocity: 1.0e-3
+    seed: 18446744073709551615
+  torque_impulses:
+    - {joint: 1, time: 0.5, duration: 0.01, torque: -20}
+    - {joint: elbow, time: 0, duration: 1.5e-3, torque: 3}
+  payload_change: {time: 0.8, mass: 2}
+)";
+  auto s = parse_scenario(yaml, "s.yaml");
+  ASSERT_TRUE(s) << s.error().message;
+  const DisturbanceSpec& d = s->disturbances;
+  EXPECT_TRUE(d.present);
+  ASSERT_TRUE(d.sensor_noise);
+  EXPECT_EQ(d.sensor_noise->line, 8);
+  EXPECT_EQ(d.sensor_noise->position, (std::vector<double>{1e-4, 2e-4}));
+  EXPECT_EQ(d.sensor_noise->velocity, std::vector<double>{1e-3});
+  EXPECT_EQ(d.sensor_noise->seed, 18446744073709551615ull);  // 2^64 - 1, every seed representable
+  ASSERT_EQ(d.torque_impulses.size(), 2u);
+  EXPECT_EQ(d.torque_impulses[0].joint, 1);
+  EXPECT_TRUE(d.torque_impulses[0].joint_name.empty());
+  EXPECT_EQ(d.torque_impulses[0].time, 0.5);
+  EXPECT_EQ(d.torque_impulses[0].duration, 0.01);
+  EXPECT_EQ(d.torque_impulses[0].torque, -20.0);
+  EXPECT_EQ(d.torque_impulses[0].line, 12);
+  EXPECT_EQ(d.torque_impulses[1].joint, -1);
+  EXPECT_EQ(d.torque_impulses[1].joint_name, "elbow");
+  ASSERT_TRUE(d.payload_change);
+  EXPECT_EQ(d.payload_change->time, 0.8);
+  EXPECT_EQ(d.payload_change->mass, 2.0);
+  // each part optional; none at all without the block; the noise's defaults
+  auto only = parse_scenario(std::string(kMinimal) + "disturbances:\n  sensor_noise: {position: 1e-5}\n", "s.yaml");
+  ASSERT_TRUE(only) << only.error().message;
+  EXPECT_EQ(only->disturbances.sensor_noise->velocity, std::vector<double>{0.0});
+  EXPECT_EQ(only->disturbances.sensor_noise->seed, 0u);
+  EXPECT_TRUE(only->disturbances.torque_impulses.empty());
+  EXPECT_FALSE(only->disturbances.payload_change);
+  EXPECT_FALSE(parse_scenario(kMinimal, "s.yaml")->disturbances.present);
+}
+
+TEST(ScenarioTest, DisturbanceMistakesNameTheLine) {
+  const std::string base = std::string(kMinimal) + "disturbances:\n";
+  EXPECT_EQ(error_of(base + "  sensor_nosie: {position: 1}\n"),
+            "s.yaml:7: disturbances.sensor_nosie: unknown key (known here: sensor_noise, torque_impulses, "
+            "payload_change)");
+  EXPECT_EQ(error_of(base + "  sensor_noise: {position: 1, sigma: 2}\n"),
+            "s.yaml:7: disturbances.sensor_noise.sigma: unknown key (known here: position, velocity, seed)");
+  EXPECT_EQ(error_of(base + "  sensor_noise:\n    velocity: [1e-3, -1e-3]\n"),
+            "s.yaml:8: disturbances.sensor_noise.velocity: -0.001 must not be negative (a standard deviation)");
+  EXPECT_EQ(error_of(base + "  sensor_noise: {seed: -1}\n"),
+            "s.yaml:7: disturbances.sensor_noise.seed: '-1' must be a whole number in [0, 2^64)");
+  EXPECT_EQ(error_of(base + "  sensor_noise: {seed: 18446744073709551616}\n"),
+            "s.yaml:7: disturbances.sensor_noise.seed: '18446744073709551616' must be a whole number in [0, 2^64)");
+  EXPECT_EQ(error_of(base + "  sensor_noise: {seed: 1.5}\n"),
+            "s.yaml:7: disturbances.sensor_noise.seed: '1.5' must be a whole number in [0, 2^64)");
+  const std::string pulse = base + "  torque_impulses:\n    - ";
+  EXPECT_EQ(error_of(pulse + "{joint: 0, time: 0.5, duration: -1, torque: 20}\n"),
+            "s.yaml:8: disturbances.torque_impulses[0].duration: -1 must be positive");
+  EXPECT_EQ(error_of(pulse + "{joint: 0, time: 0.5, duration: 0, torque: 20}\n"),
+            "s.yaml:8: disturbances.torque_impulses[0].duration: 0 must be positive");
+  EXPECT_EQ(error_of(pulse + "{joint: 0, time: -0.1, duration: 1, torque: 20}\n"),
+            "s.yaml:8: disturbances.torque_impulses[0].time: -0.1 must not be negative");
+  EXPECT_EQ(error_of(pulse + "{joint: 0, time: 0, duration: 1, torque: .nan}\n"),
+            "s.yaml:8: disturbances.torque_impulses[0].torque: expected a finite number, got .nan");
+  EXPECT_EQ(error_of(pulse + "{joint: -1, time: 0, duration: 1, torque: 2}\n"),
+            "s.yaml:8: disturbances.torque_impulses[0].joint: -1 is not a joint index (a whole number >= 0) or name");
+  EXPECT_EQ(error_of(pulse + "{joint: 0, time: 0, duration: 1}\n"),
+            "s.yaml:8: disturbances.torque_impulses[0].torque: missing");
+  EXPECT_EQ(error_of(pulse + "{joint: 0, time: 0, duration: 1, torque: 1, at: 2}\n"),
+            "s.yaml:8: disturbances.torque_impulses[0].at: unknown key (known here: joint, time, duration, torque)");
+  EXPECT_EQ(error_of(base + "  torque_impulses: {joint: 0}\n"),
+            "s.yaml:7: disturbances.torque_impulses: expected a list of pulses");
+  EXPECT_EQ(error_of(base + "  payload_change: {time: 0.8, mass: -2}\n"),
+            "s.yaml:7: disturbances.payload_change.mass: -2 must not be negative");
+  EXPECT_EQ(error_of(base + "  payload_change: {mass: 2}\n"), "s.yaml:7: disturbances.payload_change.time: missing");
+}
+
+TEST(ScenarioTest, DisturbancesAgainstTheRobot) {
+  // kMinimal has two joints: joint indices 0 and 1, lists of one or two values (a scenario
+  // parsed from text is named by its source's stem in these messages, its file when loaded)
+  const std::vector<double> lo{-10, -10}, hi{10, 10};
+  auto check = [&](const std::string& extra) {
+    auto s = parse_scenario(std::string(kMinimal) + "disturbances:\n" + extra, "s.yaml");
+    if (!s) return "parse: " + s.error().message;
+    auto e = check_against_robot(*s, 2, lo, hi);
+    return e ? e->message : std::string("(no error)");
+  };
+  EXPECT_EQ(check("  torque_impulses: [{joint: 1, time: 0, duration: 1, torque: 1}]\n"), "(no error)");
+  EXPECT_EQ(check("  torque_impulses:\n    - {joint: 0, time: 0, duration: 1, torque: 1}\n"
+                  "    - {joint: 2, time: 0, duration: 1, torque: 1}\n"),
+            "s:9: disturbances.torque_impulses[1].joint: 2 is out of range: the robot has 2 controlled joints "
+            "(0 to 1)");
+  EXPECT_EQ(check("  sensor_noise: {position: [1, 2, 3]}\n"),
+            "s:7: disturbances.sensor_noise.position: 3 values for a robot with 2 joints");
+  EXPECT_EQ(check("  sensor_noise: {position: [1, 2], velocity: 3}\n"), "(no error)");
 }
 
 TEST(ScenarioTest, ComplianceMistakesNameTheLine) {
