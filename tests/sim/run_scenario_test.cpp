@@ -8,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "trajsim/planners/bspline5.hpp"
 #include "trajsim/sim/h5_recorder.hpp"
 #include "trajsim/sim/runner.hpp"
@@ -82,6 +84,70 @@ TEST(RunScenarioTest, SameScenarioTwiceGivesBitIdenticalDatasets) {
   EXPECT_EQ(ra.tool.values, rb.tool.values);
   EXPECT_EQ(read(a + "/summary.json"), read(b + "/summary.json"));
   EXPECT_EQ(read(a + "/run.h5"), read(b + "/run.h5")) << "file bytes too (object timestamps are off)";
+}
+
+TEST(RunScenarioTest, ZeroNoiseIsNoNoise) {
+  // a disturbances block whose noise is all zero leaves the run bit for bit as without it
+  const std::string a = temp_dir("noise_none"), b = temp_dir("noise_zero");
+  Scenario zero = ur5_short();
+  zero.disturbances.present = true;
+  zero.disturbances.sensor_noise = SensorNoiseSpec{};
+  ASSERT_TRUE(run_scenario(ur5_short(), "scurve", a));
+  auto r = run_scenario(zero, "scurve", b);
+  ASSERT_TRUE(r) << r.error().message;
+  const auto ra = read_run_h5(a + "/run.h5").value(), rb = read_run_h5(b + "/run.h5").value();
+  EXPECT_EQ(ra.q.values, rb.q.values);
+  EXPECT_EQ(ra.qd.values, rb.qd.values);
+  EXPECT_EQ(ra.torque.values, rb.torque.values);
+  // the summary says so: the same metrics, and the group
+  const auto ja = nlohmann::json::parse(read(a + "/summary.json"));
+  auto jb = nlohmann::json::parse(read(b + "/summary.json"));
+  EXPECT_FALSE(ja.contains("disturbances"));
+  ASSERT_TRUE(jb.contains("disturbances"));
+  EXPECT_EQ(jb["disturbances"]["sensor_noise"]["position"], nlohmann::json(std::vector<double>(6, 0.0)));
+  jb.erase("disturbances");
+  EXPECT_EQ(ja, jb);
+}
+
+TEST(RunScenarioTest, DisturbancesAreAppliedAndRecorded) {
+  // a 10 ms, 20 N m pulse on the elbow at 0.3 s and 2 kg more payload at 0.5 s, with noise
+  Scenario s = ur5_short();
+  DisturbanceSpec& d = s.disturbances;
+  d.present = true;
+  d.sensor_noise = SensorNoiseSpec{0, {1e-4}, {1e-3}, 5};
+  TorqueImpulseSpec pulse;
+  pulse.joint_name = "elbow_joint";
+  pulse.time = 0.3;
+  pulse.duration = 0.01;
+  pulse.torque = 20;
+  d.torque_impulses = {pulse};
+  d.payload_change = PayloadChangeSpec{0, 0.5, 2.0};
+  const std::string out = temp_dir("disturbed"), clean = temp_dir("undisturbed");
+  auto r = run_scenario(s, "scurve", out);
+  ASSERT_TRUE(r) << r.error().message;
+  auto u = run_scenario(ur5_short(), "scurve", clean);
+  ASSERT_TRUE(u) << u.error().message;
+  ASSERT_TRUE(r->summary.ok) << *r->summary.error;
+  ASSERT_TRUE(r->summary.disturbances);
+  const DisturbanceSummary& ds = *r->summary.disturbances;
+  ASSERT_EQ(ds.torque_impulses.size(), 1u);
+  EXPECT_EQ(ds.torque_impulses[0].joint, 2);
+  EXPECT_EQ(ds.torque_impulses[0].name, "elbow_joint");
+  EXPECT_EQ(ds.torque_impulses[0].steps, 10);
+  EXPECT_NEAR(ds.torque_impulses[0].impulse, 0.2, 1e-12);  // 20 N m x 10 steps x 1 ms
+  ASSERT_TRUE(ds.payload_change && ds.payload_change->applied_at);
+  EXPECT_NEAR(*ds.payload_change->applied_at, 0.5, 1e-12);
+  EXPECT_EQ(ds.sensor_noise->position, std::vector<double>(6, 1e-4));
+  EXPECT_EQ(ds.sensor_noise->seed, 5u);
+  // summary.json reads back to the same
+  auto back = parse_summary(read(out + "/summary.json"));
+  ASSERT_TRUE(back) << back.error().message;
+  EXPECT_EQ(back->disturbances, r->summary.disturbances);
+  // and the faults show: PD + gravity compensation believing 0.5 kg holds 2 kg with a
+  // static offset, so the tool never settles (measured: overshoot 4.8 mm against 1.6 mm)
+  EXPECT_TRUE(u->summary.settling.settled);
+  EXPECT_FALSE(r->summary.settling.settled);
+  EXPECT_GT(r->summary.settling.overshoot, 2 * u->summary.settling.overshoot);
 }
 
 TEST(RunScenarioTest, BadInputWritesNothing) {

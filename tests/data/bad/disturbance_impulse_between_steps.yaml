@@ -1,0 +1,9 @@
+# expect: disturbance_impulse_between_steps.yaml:9: disturbances.torque_impulses[0].duration: 0.0002 s from 0.5003 s contains no step start (timestep 0.001 s): the pulse would never act
+robot: ../../../models/ur5/ur5.urdf
+start: [0.0, -1.2, 1.0, -1.4, -1.57, 0.0]
+goal:  [1.0, -0.6, 0.4, -1.2, -1.0, 0.8]
+profile: {type: quintic, duration: 2}
+controller: {type: pd, kp: 100, kd: 10}
+disturbances:
+  torque_impulses:
+    - {joint: 1, time: 0.5003, duration: 0.0002, torque: 20}

@@ -1,0 +1,9 @@
+# expect: disturbance_negative_noise.yaml:9: disturbances.sensor_noise.position: -0.0001 must not be negative (a standard deviation)
+robot: ../../../models/ur5/ur5.urdf
+start: [0.0, -1.2, 1.0, -1.4, -1.57, 0.0]
+goal:  [1.0, -0.6, 0.4, -1.2, -1.0, 0.8]
+profile: {type: quintic, duration: 2}
+controller: {type: pd, kp: 100, kd: 10}
+disturbances:
+  sensor_noise:
+    position: -1.0e-4

@@ -1,0 +1,8 @@
+# expect: disturbance_payload_mass.yaml:8: disturbances.payload_change.mass: -2 must not be negative
+robot: ../../../models/ur5/ur5.urdf
+start: [0.0, -1.2, 1.0, -1.4, -1.57, 0.0]
+goal:  [1.0, -0.6, 0.4, -1.2, -1.0, 0.8]
+profile: {type: quintic, duration: 2}
+controller: {type: pd, kp: 100, kd: 10}
+disturbances:
+  payload_change: {time: 0.8, mass: -2}
