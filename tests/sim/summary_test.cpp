@@ -208,6 +208,45 @@ TEST(SummaryJson, PathGroupsAreOptionalAndRoundTrip) {
                                   " (as tracking.joint_rms)");
 }
 
+TEST(SummaryJson, DisturbancesAreOptionalAndRoundTrip) {
+  // "disturbances" comes last when set; its parts may be null or empty
+  Summary s = sample_summary();
+  EXPECT_FALSE(to_json(s).contains("disturbances"));
+  DisturbanceSummary d;
+  d.sensor_noise = DisturbanceSummary::Noise{{1e-4, 2e-4, 0}, {1e-3, 1e-3, 1e-3}, 18446744073709551615ull};
+  d.torque_impulses = {{1, "shoulder", 0.5, 0.01, 20, 10, 0.2}, {0, "base", 0.25, 0.0015, -3.5, 2, -0.007}};
+  d.payload_change = DisturbanceSummary::PayloadChange{0.8, 2.0, 0.8};
+  s.disturbances = d;
+  const ordered_json j = to_json(s);
+  EXPECT_EQ(keys(j).back(), "disturbances");
+  EXPECT_EQ(keys(j["disturbances"]), (std::vector<std::string>{"sensor_noise", "torque_impulses", "payload_change"}));
+  EXPECT_EQ(keys(j["disturbances"]["torque_impulses"][0]),
+            (std::vector<std::string>{"joint", "name", "time", "duration", "torque", "steps", "impulse"}));
+  auto back = parse_summary(summary_text(s));
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(*back, s);
+  auto direct = summary_from_json(j);  // signed integers straight from to_json
+  ASSERT_TRUE(direct.ok()) << direct.error().message;
+  EXPECT_EQ(*direct, s);
+  // nothing applied: nulls and an empty list; a change the run never reached
+  s.disturbances = DisturbanceSummary{};
+  s.disturbances->payload_change = DisturbanceSummary::PayloadChange{9.0, 1.0, std::nullopt};
+  EXPECT_TRUE(to_json(s)["disturbances"]["sensor_noise"].is_null());
+  EXPECT_TRUE(to_json(s)["disturbances"]["payload_change"]["applied_at"].is_null());
+  back = parse_summary(summary_text(s));
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(*back, s);
+  // when present, every key is required
+  json bad = as_json(s);
+  bad["disturbances"].erase("torque_impulses");
+  EXPECT_EQ(parse_error(bad), "disturbances.torque_impulses: missing");
+  bad = as_json(s);
+  bad["disturbances"]["sensor_noise"] = {{"position", {1, 2, 3}}, {"velocity", {1, 2}}, {"seed", 1}};
+  EXPECT_EQ(parse_error(bad), "disturbances.sensor_noise.velocity: 2 entries, expected 3 (as tracking.joint_rms)");
+  bad["disturbances"]["sensor_noise"]["seed"] = -1;
+  EXPECT_EQ(parse_error(bad), "disturbances.sensor_noise.seed: expected a whole number >= 0, got number");
+}
+
 TEST(SummaryJson, NonFiniteNumbersAreWrittenAsNullAndReadAsNaN) {
   Summary s = sample_summary();
   s.tracking.tool_rms = kNaN;
