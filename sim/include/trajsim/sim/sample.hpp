@@ -16,8 +16,9 @@ struct Sample {
   std::span<const double> qd_ref;        //!< reference velocity
   std::span<const double> qdd_ref;       //!< reference acceleration
   std::span<const double> qddd_ref;      //!< reference jerk
-  std::span<const double> q;             //!< measured position (what the controller's encoders read)
-  std::span<const double> qd;            //!< measured velocity
+  /// measured position: the true state (what the encoders read, but for a scenario's sensor noise)
+  std::span<const double> q;
+  std::span<const double> qd;            //!< measured velocity, likewise the true state
   std::span<const double> torque;        //!< applied actuator torque, after saturation
   std::span<const bool> saturated;       //!< per actuator: the command was clipped at its limit
   Eigen::Vector3d tool_ref = Eigen::Vector3d::Zero();  //!< tool position the reference implies [m]
