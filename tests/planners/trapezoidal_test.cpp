@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -164,6 +165,8 @@ bool feasible_in(double T, double h, double v0, double vf, double vmax, double a
   return false;
 }
 
+constexpr int kMaxBruteForced = 1000;
+
 TEST(TrapezoidalTest, RandomMovesMeetBoundariesLimitsAndContinuity) {
   std::mt19937_64 rng(testing::test_seed());
   std::uniform_real_distribution<double> u(0, 1);
@@ -210,8 +213,9 @@ TEST(TrapezoidalTest, RandomMovesMeetBoundariesLimitsAndContinuity) {
     ASSERT_LE(sampled.acceleration, amax * (1 + kPropertyTol));
     // acceleration steps at the phase boundaries by design: only q and v must be continuous
     ASSERT_EQ(testing::continuity_violation(*p, kPropertyTol, scale, vmax, INFINITY), "");
-    // time-optimal: nothing shorter is feasible (checked on 1 case in 10, 40 durations each)
-    if (!r.duration && n % 10 == 0) {
+    // time-optimal: nothing shorter is feasible (checked on 1 case in 10, 40 durations each,
+    // up to 1000 cases: the search costs 50 times a case, and 10^6-case runs are for the rest)
+    if (!r.duration && n % 10 == 0 && brute_forced < kMaxBruteForced) {
       ++brute_forced;
       for (int k = 1; k < 40; ++k) {
         const double T = p->duration() * k / 40.0 * (1 - 1e-6);
@@ -221,7 +225,7 @@ TEST(TrapezoidalTest, RandomMovesMeetBoundariesLimitsAndContinuity) {
       ASSERT_TRUE(feasible_in(p->duration() * 1.02 + 1e-9, h, v0, vf, vmax, amax) || p->duration() == 0);
     }
   }
-  EXPECT_GT(brute_forced, testing::test_cases() / 20);
+  EXPECT_GT(brute_forced, std::min(testing::test_cases() / 20, kMaxBruteForced / 2));
 }
 
 }  // namespace
