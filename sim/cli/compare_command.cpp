@@ -12,6 +12,7 @@
 #include "cli_util.hpp"
 #include "render_flags.hpp"
 #include "trajsim/sim/atomic_path.hpp"
+#include "trajsim/sim/xml_escape.hpp"
 #include "trajsim/sim/compare.hpp"
 #include "trajsim/sim/pareto.hpp"
 #include "trajsim/sim/render_run.hpp"
@@ -123,20 +124,6 @@ int run_compare(const CompareOptions& o) {
   return 0;
 }
 
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (char ch : s) {
-    switch (ch) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += ch;
-    }
-  }
-  return out;
-}
-
 struct CheckOptions {
   std::vector<std::string> inputs;
   std::string junit, out;
@@ -189,15 +176,15 @@ int run_check(const CheckOptions& o) {
     const auto results = sim::evaluate_checks(s, *c);
     int suite_failed = 0;
     for (const auto& r : results) suite_failed += !r.passed;
-    junit << "  <testsuite name=\"" << xml_escape(s.name) << "\" tests=\"" << results.size() << "\" failures=\""
+    junit << "  <testsuite name=\"" << sim::xml_escape(s.name) << "\" tests=\"" << results.size() << "\" failures=\""
           << suite_failed << "\">\n";
     std::printf("%s\n", s.path.c_str());
     for (const auto& r : results) {
       std::printf("  %-4s %-55s %s\n", r.passed ? "ok" : "FAIL", r.name.c_str(), r.message.c_str());
-      junit << "    <testcase classname=\"trajsim." << xml_escape(s.name) << "\" name=\"" << xml_escape(r.name)
+      junit << "    <testcase classname=\"trajsim." << sim::xml_escape(s.name) << "\" name=\"" << sim::xml_escape(r.name)
             << "\">\n";
-      if (!r.passed) junit << "      <failure message=\"" << xml_escape(r.message) << "\"/>\n";
-      junit << "      <system-out>" << xml_escape(r.message) << "</system-out>\n    </testcase>\n";
+      if (!r.passed) junit << "      <failure message=\"" << sim::xml_escape(r.message) << "\"/>\n";
+      junit << "      <system-out>" << sim::xml_escape(r.message) << "</system-out>\n    </testcase>\n";
     }
     junit << "  </testsuite>\n";
     failed += suite_failed;

@@ -45,8 +45,13 @@ int run_run(const RunOptions& o) {
   const auto& s = report->summary;
   std::printf("%s / %s / %s on %s: %s\n", s.scenario.c_str(), s.profile.c_str(), s.controller.c_str(),
               s.robot.c_str(), s.ok ? "ok" : ("FAILED: " + *s.error).c_str());
-  std::printf("  move %.4f s, hold %.3f s, simulated at %.1f x real time\n", s.duration,
-              report->simulated_s - s.duration, report->simulated_s / std::max(report->wall_s, 1e-9));
+  if (report->simulated_s >= s.duration) {
+    std::printf("  move %.4f s, hold %.3f s, simulated at %.1f x real time\n", s.duration,
+                report->simulated_s - s.duration, report->simulated_s / std::max(report->wall_s, 1e-9));
+  } else {  // the run ended early (unstable): say where, not a negative hold
+    std::printf("  move %.4f s, ended at %.4f s (during the move), simulated at %.1f x real time\n", s.duration,
+                report->simulated_s, report->simulated_s / std::max(report->wall_s, 1e-9));
+  }
   std::printf("  tracking max [mrad or mm] %s   tool max %.4g mm\n",
               list_text(s.tracking.joint_max, 1e3, "%.3g").c_str(), s.tracking.tool_max * 1e3);
   std::printf("  torque peak / limit         %s   saturated %.3g s   energy %.4g J\n",

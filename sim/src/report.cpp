@@ -7,26 +7,10 @@
 #include <filesystem>
 
 #include "trajsim/sim/atomic_path.hpp"
+#include "trajsim/sim/xml_escape.hpp"
 
 namespace trajsim::sim {
 namespace {
-
-// text for HTML content and attribute values
-std::string esc(const std::string& s) {
-  std::string out;
-  out.reserve(s.size());
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 // a relative path as a URL: segments percent-encoded, '/' kept
 std::string url(const std::string& path) {
@@ -41,7 +25,7 @@ std::string url(const std::string& path) {
       out += hex[c & 15];
     }
   }
-  return esc(out);
+  return xml_escape(out);
 }
 
 std::string fmt(double v, const char* f) {
@@ -62,13 +46,13 @@ double max_of(const std::vector<double>& v) {
 }
 
 std::string figure(const std::string& src, const std::string& caption) {
-  return "<figure><a href=\"" + url(src) + "\"><img src=\"" + url(src) + "\" alt=\"" + esc(caption) +
-         "\"></a><figcaption>" + esc(caption) + "</figcaption></figure>\n";
+  return "<figure><a href=\"" + url(src) + "\"><img src=\"" + url(src) + "\" alt=\"" + xml_escape(caption) +
+         "\"></a><figcaption>" + xml_escape(caption) + "</figcaption></figure>\n";
 }
 
 std::string video(const std::string& src, const std::string& caption) {
   return "<figure class=\"video\"><video controls muted loop preload=\"metadata\" src=\"" + url(src) +
-         "\"></video><figcaption>" + esc(caption) + " &middot; <a href=\"" + url(src) +
+         "\"></video><figcaption>" + xml_escape(caption) + " &middot; <a href=\"" + url(src) +
          "\">download</a></figcaption></figure>\n";
 }
 
@@ -112,11 +96,11 @@ std::string report_html(const ReportInput& in) {
   std::string h;
   h += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
   h += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
-  h += "<title>" + esc(in.scenario) + " &middot; trajsim comparison</title>\n";
+  h += "<title>" + xml_escape(in.scenario) + " &middot; trajsim comparison</title>\n";
   h += "<style>" + std::string(kStyle) + "</style>\n<script>" + kScript + "</script>\n</head>\n<body>\n";
-  h += "<h1>" + esc(in.scenario) + "</h1>\n<p class=\"meta\">robot " + esc(in.robot) + " &middot; controller " +
-       esc(in.controller) + " &middot; settling band " + fmt(1e3 * in.band, "%.4g") + " mm &middot; hold " +
-       fmt(in.hold, "%.4g") + " s" + (in.generator.empty() ? "" : " &middot; " + esc(in.generator)) + "</p>\n";
+  h += "<h1>" + xml_escape(in.scenario) + "</h1>\n<p class=\"meta\">robot " + xml_escape(in.robot) + " &middot; controller " +
+       xml_escape(in.controller) + " &middot; settling band " + fmt(1e3 * in.band, "%.4g") + " mm &middot; hold " +
+       fmt(in.hold, "%.4g") + " s" + (in.generator.empty() ? "" : " &middot; " + xml_escape(in.generator)) + "</p>\n";
 
   // the table; the shortest cycle (move + settling) is highlighted
   std::optional<std::size_t> best;
@@ -132,8 +116,8 @@ std::string report_html(const ReportInput& in) {
     const auto& r = in.runs[i].row;
     const auto& s = r.summary;
     const char* cls = !s.ok ? " class=\"failed\"" : (best && *best == i ? " class=\"best\"" : "");
-    h += std::string("<tr") + cls + "><td>" + esc(s.profile) + "</td><td>" +
-         (s.ok ? "yes" : "no: " + esc(s.error.value_or(""))) + "</td>";
+    h += std::string("<tr") + cls + "><td>" + xml_escape(s.profile) + "</td><td>" +
+         (s.ok ? "yes" : "no: " + xml_escape(s.error.value_or(""))) + "</td>";
     h += "<td>" + fmt(r.move_time, "%.4f") + "</td><td>" +
          (s.settling.settled ? fmt(r.settling_time, "%.4f") : std::string("not settled")) + "</td><td>" +
          fmt(r.cycle_time, "%.4f") + "</td>";
@@ -160,7 +144,7 @@ std::string report_html(const ReportInput& in) {
   // each profile
   for (const auto& run : in.runs) {
     const std::string& p = run.row.summary.profile;
-    h += "<h2 id=\"" + esc(p) + "\">" + esc(p) + "</h2>\n<div class=\"grid\">\n";
+    h += "<h2 id=\"" + xml_escape(p) + "\">" + xml_escape(p) + "</h2>\n<div class=\"grid\">\n";
     if (!run.video.empty()) h += video(run.video, p);
     for (const auto& plot : run.plots) h += figure(plot, p + ": " + caption_of(plot));
     h += "</div>\n";

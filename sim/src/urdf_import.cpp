@@ -25,28 +25,14 @@
 #include <sstream>
 #include <utility>
 
+#include "trajsim/sim/xml_escape.hpp"
+
 namespace trajsim::sim {
 namespace {
 
 namespace fs = std::filesystem;
 
 // ---------------------------------------------------------------- text helpers
-
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  out.reserve(s.size());
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 std::string num(double v) { return format_number(v); }
 

@@ -21,4 +21,10 @@ if(TARGET trajsim_sim)
                              TRAJSIM_DEFAULT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_include_directories(sweep_command_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   add_dependencies(sweep_command_test trajsim)
+  # SIGKILL in the middle of a run: no truncated file under a final name
+  trajsim_add_test(kill_test SOURCES kill_test.cpp)
+  target_compile_definitions(kill_test PRIVATE TRAJSIM_BIN="$<TARGET_FILE:trajsim>"
+                             TRAJSIM_DEFAULT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_include_directories(kill_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  add_dependencies(kill_test trajsim)
 endif()

@@ -10,17 +10,16 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "support/files.hpp"
 #include "support/run_command.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-using trajsim::testing::run_command;
+using trajsim::testing::source_dir;
+using trajsim::testing::read;
 
-std::string source_dir() {
-  const char* s = std::getenv("TRAJSIM_SOURCE_DIR");
-  return s ? s : TRAJSIM_DEFAULT_SOURCE_DIR;
-}
+using trajsim::testing::run_command;
 
 std::string bin() { return TRAJSIM_BIN; }
 
@@ -28,13 +27,6 @@ std::string temp(const std::string& name) {
   const fs::path p = fs::path(::testing::TempDir()) / ("trajsim_cli_" + name);
   fs::remove_all(p);
   return p.string();
-}
-
-std::string read(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 TEST(RunCommandTest, RunsTheDefaultScenario) {

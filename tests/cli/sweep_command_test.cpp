@@ -15,6 +15,7 @@
 #include <sstream>
 #include <thread>
 
+#include "support/files.hpp"
 #include "support/run_command.hpp"
 #include "trajsim/sim/h5_recorder.hpp"
 
@@ -23,12 +24,10 @@ extern char** environ;
 namespace {
 
 namespace fs = std::filesystem;
-using trajsim::testing::run_command;
+using trajsim::testing::source_dir;
+using trajsim::testing::read;
 
-std::string source_dir() {
-  const char* s = std::getenv("TRAJSIM_SOURCE_DIR");
-  return s ? s : TRAJSIM_DEFAULT_SOURCE_DIR;
-}
+using trajsim::testing::run_command;
 
 std::string bin() { return TRAJSIM_BIN; }
 
@@ -37,13 +36,6 @@ fs::path temp(const std::string& name) {
   fs::remove_all(p);
   fs::create_directories(p);
   return p;
-}
-
-std::string read(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 // a tiny sweep in dir: the SCARA move with a short hold, profiles x jmax (2 x 3 = 6 runs)

@@ -14,6 +14,7 @@
 #include <regex>
 #include <sstream>
 
+#include "support/files.hpp"
 #include "support/run_command.hpp"
 #include "trajsim/sim/render_run.hpp"
 
@@ -21,12 +22,9 @@ namespace trajsim::sim {
 namespace {
 
 namespace fs = std::filesystem;
-using trajsim::testing::run_command;
+using trajsim::testing::source_dir;
 
-std::string source_dir() {
-  const char* env = std::getenv("TRAJSIM_SOURCE_DIR");
-  return env != nullptr && *env != '\0' ? env : TRAJSIM_DEFAULT_SOURCE_DIR;
-}
+using trajsim::testing::run_command;
 
 bool have(const std::string& program) { return run_command("command -v " + program + " >/dev/null").status == 0; }
 

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "support/files.hpp"
 #include "support/run_command.hpp"
 #include "trajsim/sim/h5_recorder.hpp"
 #include "trajsim/sim/render_run.hpp"
@@ -21,12 +22,10 @@ namespace trajsim::sim {
 namespace {
 
 namespace fs = std::filesystem;
-using trajsim::testing::run_command;
+using trajsim::testing::source_dir;
+using trajsim::testing::read;
 
-std::string source_dir() {
-  const char* env = std::getenv("TRAJSIM_SOURCE_DIR");
-  return env != nullptr && *env != '\0' ? env : TRAJSIM_DEFAULT_SOURCE_DIR;
-}
+using trajsim::testing::run_command;
 
 std::string temp_dir(const std::string& name) {
   const fs::path p = fs::path(::testing::TempDir()) / ("trajsim_video_" + name);
@@ -84,13 +83,6 @@ Probe probe(const std::string& path) {
   p.frames = std::stol(s.value("nb_read_frames", "-1"));
   p.duration = std::stod(j["format"].value("duration", "nan"));
   return p;
-}
-
-std::string read(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 TEST(VideoTest, PngDecodesToTheSamePixels) {
