@@ -28,6 +28,12 @@ foreach(t IN LISTS sim_tests)
   # where models/ lives when TRAJSIM_SOURCE_DIR is not set (running a test binary by hand)
   target_compile_definitions(${t} PRIVATE TRAJSIM_DEFAULT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
+# the sanitizer build (tools/sanitize.sh) leaves out the tests that exercise OSMesa's
+# llvmpipe, ffmpeg, gnuplot and chromium (code not ours, many times slower under ASan); they
+# show in ctest as *_NOT_BUILT, which sanitize.sh does not run
+if(TRAJSIM_SANITIZE)
+  set_target_properties(renderer_test video_test plots_test report_test PROPERTIES EXCLUDE_FROM_ALL ON)
+endif()
 
 # the HDF5 test reads run.h5 through the C API too (imported targets are directory-scoped)
 find_package(HDF5 REQUIRED COMPONENTS C)
