@@ -13,8 +13,9 @@ jobs=$(nproc 2>/dev/null || echo 2)
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTRAJSIM_FUZZ=ON >/dev/null
 cmake --build build-fuzz -j "$jobs"
 mkdir -p build-fuzz/crashes
-status=0
-for target in fuzz_scenario fuzz_planners; do
+targets="fuzz_scenario fuzz_planners"
+# seeds, then the kept regression inputs, which must all pass
+for target in $targets; do
   corpus=build-fuzz/corpus/$target
   mkdir -p "$corpus"
   case $target in
@@ -25,13 +26,25 @@ for target in fuzz_scenario fuzz_planners; do
     echo "fuzz: $target fails on a kept regression input (fuzz/regressions/$target/)"
     exit 3
   fi
+done
+# the searches, side by side (libFuzzer runs one process per target: one core each)
+pids=""
+for target in $targets; do
   echo "fuzz: $target for ${seconds} s"
-  if ! build-fuzz/fuzz/$target -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
-       -artifact_prefix=build-fuzz/crashes/"$target"- "$corpus" 2>build-fuzz/$target.log; then
+  build-fuzz/fuzz/$target -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+    -artifact_prefix=build-fuzz/crashes/"$target"- build-fuzz/corpus/$target 2>build-fuzz/$target.log &
+  pids="$pids $!"
+done
+status=0
+set -- $pids
+for target in $targets; do
+  if ! wait "$1"; then
     status=1
     echo "fuzz: $target FAILED; the input is in build-fuzz/crashes/, the log in build-fuzz/$target.log:"
     tail -40 build-fuzz/$target.log
   fi
+  shift
+  echo "fuzz: $target:"
   grep -E "stat::number_of_executed_units|stat::peak_rss_mb|cov:" build-fuzz/$target.log | tail -4 || true
 done
 exit $status
