@@ -8,16 +8,16 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc 2>/dev/null || echo 2)
-# clang, -O0 -g1: line numbers in the reports; clang compiles these instrumented sources in
-# about 2/3 of g++'s time (62 s vs 99 s for run_scenario.cpp on a loaded machine), and -O0 in
-# 0.55-0.75 of -O1's (runner_test.cpp 8.3 vs 15.5 s, run_scenario.cpp 9.5 vs 13.1 s), which
-# more than pays for the slower tests. A build-asan/ configured with another compiler is
-# started afresh (CMake cannot switch).
+# clang, -O1 -g1: line numbers in the reports; clang compiles these instrumented sources in
+# about 2/3 of g++'s time (62 s vs 99 s for run_scenario.cpp on a loaded machine). -O0 compiles
+# in 0.55-0.75 of -O1's time but runs the Eigen-heavy tests (IK, the B-spline optimizer, the
+# Omega runs) many times slower: its whole job took longer. A build-asan/ configured with
+# another compiler is started afresh (CMake cannot switch).
 if [ -f build-asan/CMakeCache.txt ] && ! grep -q '^CMAKE_CXX_COMPILER:[A-Z]*=.*clang++' build-asan/CMakeCache.txt; then
   rm -rf build-asan
 fi
-CC=clang CXX=clang++ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O0 -g1" \
-  -DCMAKE_C_FLAGS="-O0 -g1" -DTRAJSIM_SANITIZE=ON -DTRAJSIM_BUILD_BENCH=OFF >/dev/null
+CC=clang CXX=clang++ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1 -g1" \
+  -DCMAKE_C_FLAGS="-O1 -g1" -DTRAJSIM_SANITIZE=ON -DTRAJSIM_BUILD_BENCH=OFF >/dev/null
 # everything but the rendering tests (EXCLUDE_FROM_ALL under TRAJSIM_SANITIZE: tests/sim/CMakeLists.txt),
 # in one make invocation so that both cores stay busy (a list of --target goals builds them one by one)
 cmake --build build-asan -j "$jobs"
