@@ -9,6 +9,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <unistd.h>
 
 #include "support/files.hpp"
 #include "support/run_command.hpp"
@@ -24,7 +25,9 @@ using trajsim::testing::run_command;
 std::string bin() { return TRAJSIM_BIN; }
 
 std::string temp(const std::string& name) {
-  const fs::path p = fs::path(::testing::TempDir()) / ("trajsim_cli_" + name);
+  // one directory per process: ctest runs tests in parallel processes, and two test runs
+  // on one machine must not remove each other's outputs
+  const fs::path p = fs::path(::testing::TempDir()) / ("trajsim_cli_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(p);
   return p.string();
 }
