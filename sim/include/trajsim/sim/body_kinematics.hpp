@@ -29,9 +29,9 @@ enum class Frames {
 /// What mj_kinematics computes for the bodies and joints from d->qpos (the fields
 /// `frames` names), and every site's site_xpos (not its site_xmat). Geom poses,
 /// and the fields `frames` leaves out, are left as they were. The same formulas as
-/// MuJoCo's, evaluated with its own mju_ functions in the same order, so the
-/// results equal mj_kinematics' bit for bit (tests/sim/body_kinematics_test.cpp
-/// checks this on every shipped model). A model body_kinematics_applies() refuses
+/// MuJoCo's, each rotation evaluated inline in the order of the mju_ helper
+/// mj_kinematics calls, so the results equal mj_kinematics' bit for bit
+/// (tests/sim/body_kinematics_test.cpp checks this on every shipped model). A model body_kinematics_applies() refuses
 /// gets mj_kinematics itself.
 void body_kinematics(const mjModel* m, mjData* d, Frames frames = Frames::dynamics);
 
