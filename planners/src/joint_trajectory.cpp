@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "trajsim/planners/scurve.hpp"
+
 namespace trajsim::planners {
 
 JointTrajectory::JointTrajectory(std::vector<Profile> axes) : axes_(std::move(axes)) {
@@ -32,6 +34,10 @@ std::vector<State> JointTrajectory::at(double t) const {
 Result<JointTrajectory> plan_synchronized(Family f, const std::vector<AxisRequest>& axes,
                                           std::optional<double> duration) {
   if (axes.empty()) return Error{"axes: at least one axis is required"};
+  if (f == Family::scurve) {
+    // the same profiles in one pass; an invalid request takes the general path, for its error
+    if (auto profiles = plan_scurve_synchronized(axes, duration)) return JointTrajectory(std::move(*profiles));
+  }
   auto axis_error = [](size_t i, const Error& e) { return in_context("axis " + std::to_string(i), e); };
 
   // the common duration: given, or the slowest axis' minimum

@@ -14,9 +14,19 @@ constexpr double kSmallest = 1e-15, kLargest = 1e15;
 
 bool supported(double x) { return x == 0 || (std::abs(x) >= kSmallest && std::abs(x) <= kLargest); }
 
+// unset, or positive, finite and supported
+bool supported_positive(const std::optional<double>& x) { return !x || (*x >= kSmallest && *x <= kLargest); }
+
 }  // namespace
 
-Result<AxisRequest> validate(const AxisRequest& r) {
+std::optional<Error> validation_error(const AxisRequest& r) {
+  // a valid request in one pass of comparisons (supported() fails NaN and infinity too); the
+  // loops below find and name the bad field
+  if (supported(r.q0) && supported(r.qf) && supported(r.v0) && supported(r.vf) && supported(r.a0) &&
+      supported(r.af) && supported(r.j0) && supported(r.jf) && supported_positive(r.duration) &&
+      supported_positive(r.limits.vmax) && supported_positive(r.limits.amax) && supported_positive(r.limits.jmax)) {
+    return std::nullopt;
+  }
   const std::pair<const char*, double> values[] = {
       {"q0", r.q0}, {"qf", r.qf}, {"v0", r.v0}, {"vf", r.vf},
       {"a0", r.a0}, {"af", r.af}, {"j0", r.j0}, {"jf", r.jf}};
@@ -35,6 +45,11 @@ Result<AxisRequest> validate(const AxisRequest& r) {
     }
     if (x->has_value() && !supported(**x)) return invalid(name, **x, "must be between 1e-15 and 1e15");
   }
+  return std::nullopt;
+}
+
+Result<AxisRequest> validate(const AxisRequest& r) {
+  if (auto e = validation_error(r)) return *e;
   return r;
 }
 

@@ -22,7 +22,9 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace trajsim::planners {
 namespace {
@@ -62,9 +64,13 @@ double total(const Timing& t) {
 
 // validated request -> limits, or the error naming the field
 Result<JerkLimits> check_request(const AxisRequest& request) {
-  auto checked = validate(request);
-  if (!checked) return checked.error();
-  const AxisRequest& r = *checked;
+  if (auto e = validation_error(request)) return *e;
+  const AxisRequest& r = request;
+  // the common case in one pass of comparisons; the loops below name what is wrong
+  if (r.limits.vmax && r.limits.amax && r.limits.jmax && r.v0 == 0 && r.a0 == 0 && r.vf == 0 && r.af == 0 &&
+      r.j0 == 0 && r.jf == 0 && std::isfinite(r.qf - r.q0)) {
+    return JerkLimits{*r.limits.vmax, *r.limits.amax, *r.limits.jmax};
+  }
   const std::pair<const char*, const std::optional<double>*> limits[] = {
       {"vmax", &r.limits.vmax}, {"amax", &r.limits.amax}, {"jmax", &r.limits.jmax}};
   for (const auto& [name, x] : limits) {
@@ -180,17 +186,41 @@ Profile build(const AxisRequest& r, const Timing& t, double jmax) {
   b[7] = {r.qf, 0, 0, 0};
   for (int k = 6; k >= 4; --k) b[k] = advance(b[k + 1], jerk[k], -len[k]);
 
-  // one phase per boundary state, starts accumulated in the order total() sums them
-  std::vector<Segment> segs;
-  segs.reserve(7);
+  // one phase per boundary state, starts accumulated in the order total() sums them; the
+  // coefficients as Segment::from_state writes them, in place. Seven copies of one zero
+  // Segment, not seven value-initialized ones: GCC zeroes each of those with a rep stos,
+  // whose start-up was a third of this function's time
+  std::vector<Segment> segs(7, Segment{});
   double start = 0;
   for (int k = 0; k < 7; ++k) {
-    State s = b[k];
-    s.j = jerk[k];
-    segs.push_back(Segment::from_state(kPhaseNames[k], start, len[k], s));
+    Segment& s = segs[k];
+    s.name = kPhaseNames[k];
+    s.start = start;
+    s.duration = len[k];
+    s.c[0] = b[k].q;
+    s.c[1] = b[k].v;
+    s.c[2] = b[k].a / 2;
+    s.c[3] = jerk[k] / 6;
     start += len[k];
   }
   return Profile(std::move(segs));
+}
+
+// the S-curve for a checked request under its limits l, whose time-optimal timing is best:
+// that one without a duration, else fitted to it (an error when it is shorter than the minimum)
+Result<Profile> plan_checked(const AxisRequest& r, const JerkLimits& l, const Timing& best) {
+  const double d = std::abs(r.qf - r.q0);
+  if (!r.duration) return build(r, best, l.j);
+
+  const double T = *r.duration, t_min = total(best);
+  if (T < t_min * (1 - kRoundTol)) {
+    return invalid("duration", T,
+                   "shorter than the minimum " + format_minimum(t_min) + " s for this move under vmax = " +
+                       format_number(l.v) + ", amax = " + format_number(l.a) + ", jmax = " + format_number(l.j));
+  }
+  // at the minimum, or short of it by rounding only, the fitted profile is the time-optimal one
+  if (T <= t_min) return build(r, best, l.j);
+  return build(r, fitted(d, T, best, l), l.j);
 }
 
 }  // namespace
@@ -204,20 +234,52 @@ Result<double> scurve_min_duration(const AxisRequest& r) {
 Result<Profile> plan_scurve(const AxisRequest& r) {
   auto limits = check_request(r);
   if (!limits) return limits.error();
-  const JerkLimits& l = *limits;
-  const double d = std::abs(r.qf - r.q0);
-  const Timing best = time_optimal(d, l);
-  if (!r.duration) return build(r, best, l.j);
+  return plan_checked(r, *limits, time_optimal(std::abs(r.qf - r.q0), *limits));
+}
 
-  const double T = *r.duration, t_min = total(best);
-  if (T < t_min * (1 - kRoundTol)) {
-    return invalid("duration", T,
-                   "shorter than the minimum " + format_minimum(t_min) + " s for this move under vmax = " +
-                       format_number(l.v) + ", amax = " + format_number(l.a) + ", jmax = " + format_number(l.j));
+std::optional<std::vector<Profile>> plan_scurve_synchronized(const std::vector<AxisRequest>& axes,
+                                                             std::optional<double> duration) {
+  // the steps of plan_synchronized's general path, each request checked once
+  std::vector<Profile> profiles;
+  profiles.reserve(axes.size());
+  if (duration) {
+    for (AxisRequest r : axes) {
+      r.duration = duration;
+      auto limits = check_request(r);
+      if (!limits) return std::nullopt;
+      auto p = plan_checked(r, *limits, time_optimal(std::abs(r.qf - r.q0), *limits));
+      if (!p) return std::nullopt;
+      profiles.push_back(std::move(p).value());
+    }
+    return profiles;
   }
-  // at the minimum, or short of it by rounding only, the fitted profile is the time-optimal one
-  if (T <= t_min) return build(r, best, l.j);
-  return build(r, fitted(d, T, best, l), l.j);
+  // the common duration: the slowest axis' minimum (the requests' own durations ignored);
+  // each axis' time-optimal timing kept for the second pass, on the stack up to 8 axes
+  std::array<Timing, 8> on_stack;
+  std::vector<Timing> on_heap(axes.size() > on_stack.size() ? axes.size() : 0);
+  Timing* best = on_heap.empty() ? on_stack.data() : on_heap.data();
+  double T = 0;
+  for (size_t i = 0; i < axes.size(); ++i) {
+    AxisRequest r = axes[i];
+    r.duration.reset();
+    auto limits = check_request(r);
+    if (!limits) return std::nullopt;
+    best[i] = time_optimal(std::abs(r.qf - r.q0), *limits);
+    T = std::max(T, total(best[i]));
+  }
+  // zero (every axis standing still): each axis' own optimum; else T itself must be a valid
+  // duration (a minimum over 1e15 s is not), checked once for all axes
+  AxisRequest timing;
+  if (T > 0) timing.duration = T;
+  if (validation_error(timing)) return std::nullopt;
+  for (size_t i = 0; i < axes.size(); ++i) {
+    AxisRequest r = axes[i];
+    r.duration = timing.duration;
+    auto p = plan_checked(r, JerkLimits{*r.limits.vmax, *r.limits.amax, *r.limits.jmax}, best[i]);
+    if (!p) return std::nullopt;
+    profiles.push_back(std::move(p).value());
+  }
+  return profiles;
 }
 
 }  // namespace trajsim::planners

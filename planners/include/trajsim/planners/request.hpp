@@ -33,4 +33,7 @@ struct AxisRequest {
 /// its value and the rule.
 Result<AxisRequest> validate(const AxisRequest& r);
 
+/// validate() without the copy: the error, or nothing when r is valid.
+std::optional<Error> validation_error(const AxisRequest& r);
+
 }  // namespace trajsim::planners

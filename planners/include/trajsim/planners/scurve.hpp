@@ -8,6 +8,9 @@
 // Jerk phases apply +-jmax; a zero-length move applies no jerk at all.
 #pragma once
 
+#include <optional>
+#include <vector>
+
 #include "trajsim/planners/profile.hpp"
 #include "trajsim/planners/request.hpp"
 
@@ -31,5 +34,13 @@ Result<double> scurve_min_duration(const AxisRequest& r);
 /// holds q0 in a cruise at zero velocity. A duration shorter than the minimum by
 /// rounding only (1e-12 relative) gives the time-optimal profile.
 Result<Profile> plan_scurve(const AxisRequest& r);
+
+/// What plan_synchronized(Family::scurve, axes, duration) gives, its profiles bit
+/// for bit, with each request checked once instead of twice (the general path
+/// checks it for the minimum duration and again for the fitted plan). Nothing
+/// when any request or the common duration is invalid: plan_synchronized then
+/// takes the general path, which names the axis and the field.
+std::optional<std::vector<Profile>> plan_scurve_synchronized(const std::vector<AxisRequest>& axes,
+                                                             std::optional<double> duration);
 
 }  // namespace trajsim::planners
