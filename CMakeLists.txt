@@ -5,7 +5,7 @@ option(TRAJSIM_BUILD_SIM "Build the MuJoCo simulation library (trajsim::sim)" ON
 option(TRAJSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TRAJSIM_BUILD_BENCH "Build the Google Benchmark targets in bench/" ON)
 option(TRAJSIM_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
-option(TRAJSIM_FUZZ "Build the libFuzzer targets in fuzz/ (clang; planners and the scenario parser only)" OFF)
+option(TRAJSIM_FUZZ "Build the libFuzzer targets in fuzz/ (clang): alone, only they and the planners; with TRAJSIM_SANITIZE, next to everything else" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -16,14 +16,15 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 add_compile_options(-Wall -Wextra)
-if(TRAJSIM_SANITIZE)
+# ASan + UBSan turn silent faults into reports; the fuzz targets need them too. libFuzzer's
+# coverage instrumentation goes only where the fuzzers look (the planners library here, the
+# scenario parser's sources in fuzz/), so one sanitizer build serves the tests and the fuzzers
+if(TRAJSIM_SANITIZE OR TRAJSIM_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
-if(TRAJSIM_FUZZ)
-  # coverage instrumentation for libFuzzer, with ASan + UBSan to turn silent faults into crashes
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
-  add_link_options(-fsanitize=address,undefined)
+if(TRAJSIM_FUZZ AND NOT TRAJSIM_SANITIZE)
+  # the fuzz targets alone
   set(TRAJSIM_BUILD_SIM OFF CACHE BOOL "" FORCE)
   set(TRAJSIM_BUILD_TESTS OFF CACHE BOOL "" FORCE)
   set(TRAJSIM_BUILD_BENCH OFF CACHE BOOL "" FORCE)

@@ -16,6 +16,9 @@ add_library(trajsim_planners
   src/bspline5_optimizer.cpp
 )
 add_library(trajsim::planners ALIAS trajsim_planners)
+if(TRAJSIM_FUZZ)
+  target_compile_options(trajsim_planners PRIVATE -fsanitize=fuzzer-no-link)  # libFuzzer's coverage
+endif()
 set_target_properties(trajsim_planners PROPERTIES EXPORT_NAME planners OUTPUT_NAME trajsim_planners)
 target_include_directories(trajsim_planners PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

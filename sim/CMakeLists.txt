@@ -2,6 +2,6 @@
 if(TRAJSIM_BUILD_SIM)
   include(sim_library.cmake)
 endif()
-if(NOT TRAJSIM_FUZZ)  # a fuzzing build makes the fuzz targets only
+if(NOT TRAJSIM_FUZZ OR TRAJSIM_SANITIZE)  # a fuzzing build alone makes the fuzz targets only
   add_subdirectory(cli)
 endif()
