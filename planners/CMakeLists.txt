@@ -17,13 +17,21 @@ add_library(trajsim_planners
 )
 add_library(trajsim::planners ALIAS trajsim_planners)
 if(TRAJSIM_FUZZ)
-  target_compile_options(trajsim_planners PRIVATE -fsanitize=fuzzer-no-link)  # libFuzzer's coverage
+  # libFuzzer's coverage on what fuzz/fuzz_planners.cpp exercises, the per-axis factories; IK,
+  # kinematics, splines and the B-spline optimizer stay uninstrumented, so that the sanitizer
+  # build's tests of them run at full speed (instrumented, the optimizer's tests ran 2x slower)
+  set_source_files_properties(src/result.cpp src/request.cpp src/profile.cpp src/polynomial.cpp
+    src/trapezoidal.cpp src/scurve.cpp src/planner.cpp
+    PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link SKIP_PRECOMPILE_HEADERS ON)
 endif()
 set_target_properties(trajsim_planners PROPERTIES EXPORT_NAME planners OUTPUT_NAME trajsim_planners)
 target_include_directories(trajsim_planners PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(trajsim_planners PUBLIC Eigen3::Eigen PRIVATE NLopt::nlopt)
+# Eigen parsed once for the library's sources, not once per file
+target_precompile_headers(trajsim_planners PRIVATE <Eigen/Core> <Eigen/Geometry> <algorithm> <cmath>
+  <optional> <string> <vector>)
 
 install(TARGETS trajsim_planners EXPORT trajsimTargets ARCHIVE DESTINATION lib LIBRARY DESTINATION lib)
 install(DIRECTORY include/ DESTINATION include)

@@ -66,6 +66,10 @@ target_link_libraries(trajsim_sim
   PUBLIC mujoco::mujoco Eigen3::Eigen trajsim::planners nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE urdfdom::urdfdom_model assimp::assimp yaml-cpp ${HDF5_LIBRARIES} PkgConfig::OSMESA ZLIB::ZLIB)
 target_include_directories(trajsim_sim PRIVATE ${HDF5_INCLUDE_DIRS})
+# the headers nearly every source includes (through robot.hpp, sample.hpp, summary.hpp),
+# parsed once for the library instead of once per file
+target_precompile_headers(trajsim_sim PRIVATE <Eigen/Core> <Eigen/Geometry> <mujoco/mujoco.h>
+  <nlohmann/json.hpp> <filesystem> <optional> <string> <vector>)
 
 install(TARGETS trajsim_sim EXPORT trajsimTargets ARCHIVE DESTINATION lib LIBRARY DESTINATION lib)
 install(DIRECTORY ${CMAKE_CURRENT_LIST_DIR}/include/ DESTINATION include)

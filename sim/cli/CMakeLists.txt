@@ -11,6 +11,8 @@ add_executable(trajsim
 )
 set_target_properties(trajsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_link_libraries(trajsim PRIVATE trajsim::planners CLI11::CLI11 nlohmann_json::nlohmann_json)
+# CLI11 and nlohmann/json (~5 s of parsing each) once for the executable's sources
+target_precompile_headers(trajsim PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp>)
 # the simulation commands exist when the simulation library is built
 if(TARGET trajsim_sim)
   target_sources(trajsim PRIVATE run_command.cpp compare_command.cpp render_flags.cpp sweep_command.cpp)
