@@ -46,7 +46,14 @@ CommandResult run_command(const std::string& command) {
 // in 17 digits: the closed form's own accuracy, ~1e-15
 constexpr double kPoseTol = 1e-9;
 
-std::string ik(const std::string& args) { return std::string(TRAJSIM_BIN) + " ik " + args; }
+// appended in place: GCC 12 at -O3 warns (-Warray-bounds, a known false positive) on the
+// temporary of std::string(TRAJSIM_BIN) + " ik " + args
+std::string ik(const std::string& args) {
+  std::string line = TRAJSIM_BIN;
+  line += " ik ";
+  line += args;
+  return line;
+}
 
 // "x,y,z,rx,ry,rz" of a pose, 17 digits
 std::string pose_text(const Eigen::Isometry3d& t) {

@@ -13,7 +13,14 @@ namespace {
 
 using trajsim::testing::run_command;
 
-std::string plan(const std::string& args) { return std::string(TRAJSIM_BIN) + " plan " + args; }
+// appended in place: GCC 12 at -O3 warns (-Warray-bounds, a known false positive) on the
+// temporary of std::string(TRAJSIM_BIN) + " plan " + args
+std::string plan(const std::string& args) {
+  std::string line = TRAJSIM_BIN;
+  line += " plan ";
+  line += args;
+  return line;
+}
 
 TEST(PlanCommandTest, TextbookTrapezoidAsJson) {
   // 1.5 m at 1 m/s and 2 m/s^2: 0.5 s ramps and a 1 s cruise, T = 2 s (see trapezoidal_test)
