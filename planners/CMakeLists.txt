@@ -17,12 +17,13 @@ add_library(trajsim_planners
 )
 add_library(trajsim::planners ALIAS trajsim_planners)
 if(TRAJSIM_FUZZ)
-  # libFuzzer's coverage on the per-axis factories (fuzz/fuzz_planners.cpp) and the multi-axis
-  # and via-point planning a scenario reaches (fuzz/fuzz_scenario.cpp); IK, kinematics and the
-  # B-spline optimizer stay uninstrumented, so that the sanitizer build's tests of them run at
-  # full speed (instrumented, the optimizer's tests ran 2x slower)
+  # libFuzzer's coverage on the per-axis factories (fuzz/fuzz_planners.cpp) and on what a
+  # scenario's parsing reaches (fuzz/fuzz_scenario.cpp: multi-axis and via-point planning, the
+  # UR5's IK for a Cartesian path). The B-spline optimizer, which only a run calls, stays
+  # uninstrumented: instrumented, its sanitizer tests ran 2x slower
   set_source_files_properties(src/result.cpp src/request.cpp src/profile.cpp src/polynomial.cpp
     src/trapezoidal.cpp src/scurve.cpp src/planner.cpp src/joint_trajectory.cpp src/via_points.cpp
+    src/kinematics.cpp src/ur5_ik.cpp
     PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link SKIP_PRECOMPILE_HEADERS ON)
 endif()
 set_target_properties(trajsim_planners PROPERTIES EXPORT_NAME planners OUTPUT_NAME trajsim_planners)
