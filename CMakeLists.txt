@@ -17,8 +17,9 @@ endif()
 
 add_compile_options(-Wall -Wextra)
 # ASan + UBSan turn silent faults into reports; the fuzz targets need them too. libFuzzer's
-# coverage instrumentation goes only where the fuzzers look (the planners library here, the
-# scenario parser's sources in fuzz/), so one sanitizer build serves the tests and the fuzzers
+# coverage instrumentation goes only where the fuzzers look (most of the planners:
+# planners/CMakeLists.txt; the scenario parser's sources: fuzz/CMakeLists.txt), so one
+# sanitizer build serves the tests and the fuzzers
 if(TRAJSIM_SANITIZE OR TRAJSIM_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)

@@ -4,8 +4,8 @@ include(GoogleTest)
 # One precompiled header for every test executable: GoogleTest, Eigen and the standard
 # headers, parsed once instead of once per test file. A test file's compile time is nearly
 # all front end (kinematics_test.cpp: 11.6 s at -O3, 11.5 s at -O1, 13.0 s at -O0), so this,
-# not a lower optimization level, is what shortens it (to 6.9 s). Every test target reuses
-# it, so they share its flags.
+# not a lower optimization level, is what shortens it (by ~2 s of its ~12-17 s). Every test
+# target reuses it, so they share its flags.
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/test_pch.cpp "// the precompiled header's own translation unit\n")
 add_library(trajsim_test_pch OBJECT ${CMAKE_CURRENT_BINARY_DIR}/test_pch.cpp)
 target_link_libraries(trajsim_test_pch PRIVATE GTest::gtest Eigen3::Eigen)
