@@ -243,11 +243,10 @@ std::optional<std::vector<Profile>> plan_scurve_synchronized(const std::vector<A
   std::vector<Profile> profiles;
   profiles.reserve(axes.size());
   if (duration) {
+    // every axis fitted to the given duration: plan_scurve itself, which checks it once
     for (AxisRequest r : axes) {
       r.duration = duration;
-      auto limits = check_request(r);
-      if (!limits) return std::nullopt;
-      auto p = plan_checked(r, *limits, time_optimal(std::abs(r.qf - r.q0), *limits));
+      auto p = plan_scurve(r);
       if (!p) return std::nullopt;
       profiles.push_back(std::move(p).value());
     }
