@@ -185,7 +185,9 @@ MetricsAccumulator::MetricsAccumulator(const MetricsConfig& config)
       joint_sq_(config.joints, 0.0),
       joint_max_(config.joints, 0.0),
       torque_sq_(config.joints, 0.0),
-      torque_peak_(config.joints, 0.0) {
+      torque_peak_(config.joints, 0.0),
+      pending_torque_(config.joints, 0.0),
+      pending_qd_(config.joints, 0.0) {
   hold_t_.reserve(hold_capacity());
   hold_d_.reserve(hold_capacity());
 }
@@ -220,16 +222,23 @@ void MetricsAccumulator::add(const Sample& s) {
 
   // run [0, T + hold]: torque, power, saturation
   const double w = weight(t, dt, 0.0, run_end);
-  double power = 0.0;
+  // the previous sample's torque was held over [t_prev, t): its power there, with the
+  // velocity's trapezoid (second order in dt; the rectangle's q̇(t_prev) is first order)
+  if (pending_weight_ > 0) {
+    double held_power = 0.0;
+    for (std::size_t i = 0; i < n; ++i) held_power += pending_torque_[i] * 0.5 * (pending_qd_[i] + s.qd[i]);
+    energy_ += pending_weight_ * std::abs(held_power);
+  }
   bool any_saturated = false;
   for (std::size_t i = 0; i < n; ++i) {
     const double tau = s.torque[i];
     torque_sq_[i] += w * tau * tau;
     torque_peak_[i] = std::max(torque_peak_[i], std::abs(tau));
-    power += tau * s.qd[i];
+    pending_torque_[i] = tau;
+    pending_qd_[i] = s.qd[i];
     any_saturated = any_saturated || s.saturated[i];
   }
-  energy_ += w * std::abs(power);
+  pending_weight_ = w;
   if (any_saturated) saturated_time_ += w;
   run_weight_ += w;
 
@@ -263,7 +272,10 @@ Metrics MetricsAccumulator::finish() const {
     tq.peak_fraction[i] = std::isinf(limit) ? 0.0 : torque_peak_[i] / limit;
   }
   tq.saturated_time = saturated_time_;
-  tq.energy = energy_;
+  // a last sample of non-zero weight has no successor: its own power, held
+  double last_power = 0.0;
+  for (std::size_t i = 0; i < n; ++i) last_power += pending_torque_[i] * pending_qd_[i];
+  tq.energy = energy_ + pending_weight_ * std::abs(last_power);
 
   // settling: the last hold sample outside the band decides
   SettlingMetrics& st = m.settling;

@@ -7,10 +7,12 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <numeric>
 #include <regex>
 #include <sstream>
 
+#include "trajsim/metrics/metrics.hpp"
 #include "support/cart.hpp"
 #include "support/collecting_sink.hpp"
 
@@ -127,6 +129,69 @@ TEST(RunnerTest, ComputedTorqueErrorConvergesAtSecondOrderInTheTimestep) {
   }
   EXPECT_GT(err[0] / err[1], 3.0);
   EXPECT_LT(err[0] / err[1], 5.0);
+}
+
+TEST(RunnerTest, TorqueEnergyIsTheCartsKineticEnergyInAndOut) {
+  // torque.energy = int |tau . qd| dt. On the 2 kg cart (no gravity, no friction) tracking a
+  // quintic 0 -> d in T exactly, the power m a v is positive while it speeds up and negative
+  // while it slows down, so the integral is the peak kinetic energy put in and taken out:
+  // 2 (m v_pk^2 / 2) = m v_pk^2, with v_pk = 15 d / (8 T) (the quintic's peak speed at T/2).
+  // d = 0.3 m, T = 1 s: 2 kg x 0.5625^2 (m/s)^2 = 0.6328125 J. Measured 0.632814 J at 1 kHz
+  // (2.4e-6 relative: the sampled power's kink at T/2, and tracking); bound 1e-5.
+  const Robot cart = testing::robot_from_xml(testing::kCartXml, "cart");
+  const double d = 0.3, T = 1.0, expected = 2.0 * std::pow(15.0 * d / (8.0 * T), 2);
+  for (double h : {1e-3, 1.25e-4}) {
+    ComputedTorqueController ct(cart, {400.0}, {40.0});
+    MetricsConfig mc;
+    mc.joints = 1;
+    mc.effort_limits = {std::numeric_limits<double>::infinity()};
+    mc.duration = T;
+    mc.hold = 0.5;
+    mc.tool_target = Eigen::Vector3d(d, 0, 0);
+    mc.sample_period = h;
+    auto metrics = MetricsAccumulator::create(mc);
+    ASSERT_TRUE(metrics) << metrics.error().message;
+    RunConfig cfg;
+    cfg.timestep = h;
+    cfg.hold = 0.5;
+    SampleSink* sinks[] = {&*metrics};
+    ASSERT_TRUE(run_trajectory(cart, quintic({0.0}, {d}, T), ct, cfg, sinks).ok);
+    const double energy = metrics->finish().torque.energy;
+    RecordProperty("energy_J_at_" + std::to_string(static_cast<int>(std::lround(1.0 / h))) + "_Hz",
+                   std::to_string(energy));
+    EXPECT_NEAR(energy, expected, 1e-5 * expected) << "timestep " << h;
+  }
+}
+
+TEST(RunnerTest, Ur5TorqueEnergyIsTheSameAtOneAndEightKilohertz) {
+  // the energy is a property of the motion, not of the step: a 1.5 s UR5 quintic under exact
+  // computed torque at 1 kHz and at 8 kHz. Measured 12.341668 J and 12.341648 J (1.6e-6
+  // apart); bound 1e-4. The rectangle rule tau(t_k) qd(t_k) of earlier builds, first order in
+  // the step, gave 12.354533 J against 12.343257 J (9e-4 apart) and fails it.
+  const Robot ur5 = load("models/ur5/ur5.urdf");
+  double energy[2];
+  for (int k = 0; k < 2; ++k) {
+    const double h = k == 0 ? 1e-3 : 1.25e-4;
+    ComputedTorqueController ct(ur5, std::vector<double>(6, 400), std::vector<double>(6, 40));
+    MetricsConfig mc;
+    mc.joints = 6;
+    mc.effort_limits.assign(6, std::numeric_limits<double>::infinity());
+    mc.duration = 1.5;
+    mc.hold = 0.2;
+    mc.sample_period = h;
+    auto metrics = MetricsAccumulator::create(mc);
+    ASSERT_TRUE(metrics) << metrics.error().message;
+    RunConfig cfg;
+    cfg.timestep = h;
+    cfg.hold = 0.2;
+    SampleSink* sinks[] = {&*metrics};
+    ASSERT_TRUE(run_trajectory(ur5, quintic(kUr5Start, kUr5Goal, 1.5), ct, cfg, sinks).ok);
+    energy[k] = metrics->finish().torque.energy;
+  }
+  RecordProperty("energy_J_1kHz", std::to_string(energy[0]));
+  RecordProperty("energy_J_8kHz", std::to_string(energy[1]));
+  EXPECT_GT(energy[0], 1.0);  // the arm really moved
+  EXPECT_NEAR(energy[0], energy[1], 1e-4 * energy[1]);
 }
 
 TEST(RunnerTest, PdWithGravityCompensationLagsMeasurably) {

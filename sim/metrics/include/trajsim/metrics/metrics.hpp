@@ -54,8 +54,9 @@ struct TorqueMetrics {
   /// Total time during which at least one actuator was saturated [s]: the sum
   /// of the weights (dt, clipped to the run) of samples with any flag set.
   double saturated_time = 0.0;
-  /// Energy [J] = ∫ |tau · qd| dt = ∫ |Σ_i tau_i qd_i| dt (docs/ARCHITECTURE.md "Metrics";
-  /// rectangle rule, see above), with the measured velocity qd (what the
+  /// Energy [J] = ∫ |tau · qd| dt = ∫ |Σ_i tau_i qd_i| dt (docs/ARCHITECTURE.md "Metrics":
+  /// sample k's torque held over its interval, times the trapezoid of qd_k and qd_k+1, so
+  /// second order in dt), with the measured velocity qd (what the
   /// encoders read: the motor side of a flexible joint, so this is the
   /// actuators' own power). The absolute value is of the total power: the
   /// drives share one DC bus (as a UR's do), so a braking joint's power feeds
@@ -167,6 +168,9 @@ class MetricsAccumulator : public SampleSink {
   // run [0, T + hold]: per actuator sum of w tau^2 and peak |tau|
   std::vector<double> torque_sq_, torque_peak_;
   double run_weight_ = 0.0, saturated_time_ = 0.0, energy_ = 0.0;
+  // the last run sample's torque, velocity and weight: its energy waits for the next velocity
+  std::vector<double> pending_torque_, pending_qd_;
+  double pending_weight_ = 0.0;
   // hold window: sample times [s] and deviations tool - target [m]
   std::vector<double> hold_t_;
   std::vector<Eigen::Vector3d> hold_d_;
