@@ -68,6 +68,11 @@ std::string num(const std::optional<double>& v) {
   return buf;
 }
 
+// a map this small has each cell's percentage written in it; an axis shows at most this many
+// tick labels
+constexpr std::size_t kMaxLabelledCells = 200;
+constexpr std::size_t kMaxTicks = 12;
+
 std::string gp_num(const std::optional<double>& v) { return v && std::isfinite(*v) ? num(v) : "NaN"; }
 
 std::string pct(double f) {
@@ -215,17 +220,50 @@ Result<std::vector<std::string>> write_advantage_plots(const AdvantageMap& m, co
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) return Error{dir + ": cannot create (" + ec.message() + ")"};
-  // grid-format datablocks: one block per x, blank line between
-  auto block = [&](const char* name, bool settling) {
-    std::string s = std::string("$") + name + " << EOD\n";
+  // every cell the same size, whatever the spacing of the swept values: cell (i, j) is the
+  // unit square at (i, j), the axes labelled with the values. $<name> holds "i j advantage"
+  // rows; on a small map $<name>_light and $<name>_dark hold "i j label" rows for the cells'
+  // percentages (or "n/s" where a profile never settled), black on light cells, white on dark
+  const bool labelled = m.xs.size() * m.ys.size() <= kMaxLabelledCells;
+  auto blocks = [&](const std::string& name, bool settling, double dark) {
+    std::ostringstream image, light, dark_labels;
     for (std::size_t i = 0; i < m.xs.size(); ++i) {
       for (std::size_t j = 0; j < m.ys.size(); ++j) {
         const auto& c = m.cells[i * m.ys.size() + j];
-        s += num(c.x) + " " + num(c.y) + " " + gp_num(settling ? c.settling_advantage() : c.cycle_advantage()) + "\n";
+        const auto v = settling ? c.settling_advantage() : c.cycle_advantage();
+        const bool known = v && std::isfinite(*v);
+        image << i << ' ' << j << ' ' << gp_num(v) << '\n';
+        (known && std::abs(*v) > dark ? dark_labels : light)
+            << i << ' ' << j << " \"" << (known ? pct(*v) : std::string("n/s")) << "\"\n";
       }
-      s += "\n";
     }
-    return s + "EOD\n";
+    std::ostringstream os;
+    os << '$' << name << " << EOD\n" << image.str() << "EOD\n";
+    if (labelled) {
+      os << '$' << name << "_light << EOD\n" << light.str() << "EOD\n";
+      os << '$' << name << "_dark << EOD\n" << dark_labels.str() << "EOD\n";
+    }
+    return os.str();
+  };
+  auto plot = [&](const std::string& name) {
+    std::ostringstream p;
+    p << "plot $" << name << " using 1:2:3 with image notitle";
+    if (labelled) {
+      p << ", $" << name << "_light using 1:2:3 with labels font 'Sans,9' notitle, $" << name
+        << "_dark using 1:2:3 with labels font 'Sans,9' textcolor rgb 'white' notitle";
+    }
+    p << '\n';
+    return p.str();
+  };
+  // the tick labels: every value, or every k-th on a dense axis
+  auto tics = [&](const std::vector<double>& values) {
+    const std::size_t every = std::max<std::size_t>(1, (values.size() + kMaxTicks - 1) / kMaxTicks);
+    std::ostringstream t;
+    t << '(';
+    for (std::size_t i = 0; i < values.size(); i += every)
+      t << (i > 0 ? ", " : "") << '"' << num(values[i]) << "\" " << i;
+    t << ')';
+    return t.str();
   };
   std::vector<AtomicPath> outputs;
   outputs.reserve(2);
@@ -237,27 +275,31 @@ Result<std::vector<std::string>> write_advantage_plots(const AdvantageMap& m, co
     return q + "\"";
   };
   const std::string l = num(lo), h = num(hi);
-  std::string script = block("settle", true) + block("cycle", false) +
-                       "set terminal pngcairo noenhanced size 1100,700 font 'Sans,11'\n"
-                       "set view map\nset pm3d map corners2color c1\nset xlabel " +
-                       quote(m.x_key) + "\nset ylabel " + quote(m.y_key) + "\nset cbrange [-1:1]\nset xrange [" +
-                       num(m.xs.front()) + ":" + num(m.xs.back()) + "]\nset yrange [" + num(m.ys.front()) + ":" +
-                       num(m.ys.back()) + "]\n";
-  script += "set output " + quote(outputs[0].temp_path()) + "\n";
-  script += "set palette defined (-1 '#b2182b', 0 '#f7f7f7', " + l + " '#92c5de', " + l + " '#ffd700', " + h +
-            " '#ffd700', " + h + " '#4393c3', 1 '#053061')\n";
-  script += "set title " + quote(title) + ".\"\\n\"." +
-            quote("1 - settle(" + m.a + ") / settle(" + m.b + ")   gold: " + pct(lo) + " to " + pct(hi) +
-                  "   white columns: not settled") +
-            "\nsplot $settle using 1:2:3 notitle\n";
-  script += "set output " + quote(outputs[1].temp_path()) + "\n";
-  script += "set palette defined (-1 '#b2182b', 0 '#f7f7f7', 1 '#053061')\nset cbrange [-0.6:0.6]\n";
-  script += "set title " + quote(title) + ".\"\\n\"." +
-            quote("1 - cycle(" + m.a + ") / cycle(" + m.b + ")   blue: " + m.a + " finishes first") +
-            "\nsplot $cycle using 1:2:3 notitle\n";
+  std::ostringstream script;
+  // cells with no value (a profile never settled) let the grey background through
+  script << blocks("settle", true, 0.7) << blocks("cycle", false, 0.4)
+         << "set terminal pngcairo noenhanced size 1100,700 font 'Sans,11'\n"
+         << "set xlabel " << quote(m.x_key) << "\nset ylabel " << quote(m.y_key)
+         << "\nset xrange [-0.5:" << m.xs.size() - 0.5 << "]\nset yrange [-0.5:" << m.ys.size() - 0.5 << "]\nset xtics "
+         << tics(m.xs) << "\nset ytics " << tics(m.ys) << "\nset tics out nomirror\n"
+         << "set object 1 rectangle from graph 0,0 to graph 1,1 behind fillcolor rgb '#c8c8c8' fillstyle solid "
+            "noborder\n";
+  script << "set output " << quote(outputs[0].temp_path()) << "\nset cbrange [-1:1]\n"
+         << "set palette defined (-1 '#b2182b', 0 '#f7f7f7', " << l << " '#92c5de', " << l << " '#ffd700', " << h
+         << " '#ffd700', " << h << " '#4393c3', 1 '#053061')\n"
+         << "set title " << quote(title) << ".\"\\n\"."
+         << quote("1 - settle(" + m.a + ") / settle(" + m.b + ")   gold: " + pct(lo) + " to " + pct(hi) +
+                  "   grey (n/s): not settled")
+         << '\n'
+         << plot("settle");
+  script << "set output " << quote(outputs[1].temp_path()) << '\n'
+         << "set palette defined (-1 '#b2182b', 0 '#f7f7f7', 1 '#053061')\nset cbrange [-0.6:0.6]\n"
+         << "set title " << quote(title) << ".\"\\n\"."
+         << quote("1 - cycle(" + m.a + ") / cycle(" + m.b + ")   blue: " + m.a + " finishes first") << '\n'
+         << plot("cycle");
   auto gp = detail::Subprocess::start({"gnuplot"});
   if (!gp) return gp.error();
-  if (auto e = (*gp)->write(script)) {
+  if (auto e = (*gp)->write(script.str())) {
     auto why = (*gp)->finish();
     return why ? *why : *e;
   }

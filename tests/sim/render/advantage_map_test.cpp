@@ -4,10 +4,15 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
+
+#include "support/media.hpp"
 
 namespace trajsim::sim {
 namespace {
+
+namespace fs = std::filesystem;
 
 // 2 x 2 cells; x is a quoted list value (its first entry places it), y a number
 //   (x=10, y=1): settle a 0.1, b 0.2 -> 1 - 0.1/0.2 = 0.5;  cycle a 0.4, b 0.5 -> 0.2
@@ -56,6 +61,49 @@ TEST(AdvantageMapTest, ErrorsNameTheColumnOrTheProfile) {
   m = advantage_map(kTable, "compliance.stiffness", "profile.jmax", "septic", "trapezoidal");
   ASSERT_FALSE(m);
   EXPECT_EQ(m.error().message, "sweep.csv: no run of profile 'septic'");
+}
+
+}  // namespace
+}  // namespace trajsim::sim
+
+namespace trajsim::sim {
+namespace {
+
+// how many pixels of the PNG are exactly the colour rgb (0xRRGGBB), decoded by ffmpeg
+long count_colour(const std::string& png, unsigned rgb) {
+  const auto r = testing::run_command("ffmpeg -v error -i '" + png + "' -f rawvideo -pix_fmt rgb24 -");
+  EXPECT_EQ(r.status, 0) << r.err;
+  long n = 0;
+  for (std::size_t k = 0; k + 2 < r.out.size(); k += 3) {
+    const unsigned c = (static_cast<unsigned char>(r.out[k]) << 16) | (static_cast<unsigned char>(r.out[k + 1]) << 8) |
+                       static_cast<unsigned char>(r.out[k + 2]);
+    n += c == rgb;
+  }
+  return n;
+}
+
+TEST(AdvantageMapTest, EveryCellIsDrawnTheSameSizeAndAnUnsettledOneGrey) {
+  // kTable's settling map: one cell in the band (0.5: gold #ffd700), one undefined (the
+  // grey background #c8c8c8 shows through), two others. Each cell is the same square, so the
+  // gold and the grey areas are equal (less their labels' pixels); an earlier build drew the
+  // cells corner to corner and lost the last row and column, here the undefined cell
+  if (!testing::have("gnuplot") || !testing::have("ffmpeg")) GTEST_SKIP() << "needs gnuplot and ffmpeg";
+  auto m = advantage_map(kTable, "compliance.stiffness", "profile.jmax", "scurve", "trapezoidal");
+  ASSERT_TRUE(m) << m.error().message;
+  const std::string dir = ::testing::TempDir() + "advantage_map_plots";
+  fs::remove_all(dir);
+  auto paths = write_advantage_plots(*m, dir, "hand-made", 0.4, 0.6);
+  ASSERT_TRUE(paths) << paths.error().message;
+  ASSERT_EQ(paths->size(), 2u);
+  EXPECT_EQ((*paths)[0], dir + "/settling_advantage.png");
+  for (const auto& p : *paths) EXPECT_TRUE(fs::is_regular_file(p)) << p;
+  const long gold = count_colour((*paths)[0], 0xffd700), grey = count_colour((*paths)[0], 0xc8c8c8);
+  RecordProperty("gold_pixels", std::to_string(gold));
+  RecordProperty("grey_pixels", std::to_string(grey));
+  EXPECT_GT(gold, 20000);  // a quarter of a ~900 x 570 plot area
+  EXPECT_NEAR(static_cast<double>(gold) / static_cast<double>(grey), 1.0, 0.05);
+  // nothing but the two images
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 2);
 }
 
 }  // namespace
