@@ -38,7 +38,8 @@
 # "S-curves cut settling 40-60%" as a map (scenarios/sweeps/die_bonder_map.yaml: mount frequency
 # 10..80 Hz step 1.25 x the S-curve's jmax 20..400 m/s^3 step 20, 1140 cells, 2280 runs; then
 # `trajsim map output/die_bonder_map --x compliance.frequency_hz --y profile.jmax`; 9.0 min wall
-# for the sweep on 2 shared cores (4.1 min CPU), 0.9 s for the map):
+# for the sweep on 2 shared cores (4.1 min CPU; 106 s on 2 quiet ones), 0.9 s for the map;
+# the map's pictures: docs/CLAIMS.md):
 #   settling advantage 1 - settle(scurve)/settle(trapezoid): in 40-60% in 10.9% of the cells
 #   (12.5 to 47.5 Hz only, along the lobes), above 60% in 73.3% (every cell from ~50 Hz up: the
 #   S-curve never leaves the band there), below 40% in 8.0%, undefined in 7.8% (10, 11.25 and

@@ -4,7 +4,8 @@
 #
 # The answer is a map (scenarios/sweeps/scara_strainwave_map.yaml, `trajsim map ... --x
 # compliance.stiffness --y profile.jmax`: gear stiffness 0.25x..3x x the S-curve's shoulder and
-# elbow jerk limit 50..600 rad/s^3, 6 x 5 cells, 60 runs, 5.0 min wall on 2 loaded cores):
+# elbow jerk limit 50..600 rad/s^3, 6 x 5 cells, 60 runs, 5.0 min wall on 2 loaded cores, 29 s
+# on 2 quiet ones; the map's pictures: docs/CLAIMS.md):
 #   settling advantage 1 - settle(scurve)/settle(trapezoid): in 40-60% in 6 of 30 cells, above
 #   60% in 11, below 40% in 13 (it falls to 1-8% at jmax 600, where t_j is short against the
 #   mode's period, and rises to 91-97% where f t_j sits on a null of the S-curve's residual);
