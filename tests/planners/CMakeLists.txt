@@ -13,6 +13,7 @@ set(planner_tests
   planner_test
   request_test
   result_test
+  shaper_test
 )
 foreach(t IN LISTS planner_tests)
   trajsim_add_test(${t} SOURCES ${t}.cpp LIBS trajsim::planners LABEL unit)
