@@ -274,8 +274,76 @@ std::vector<double> jerk_squared_integral(const planners::JointTrajectory& traj)
   return out;
 }
 
-Result<PathPlan> plan_path(const Scenario& s, const Robot& robot, const std::string& profile) {
-  const auto family = planners::path_family_from_name(profile);
+Result<std::optional<planners::Shaper>> scenario_shaper(const Scenario& s, const ProfileName& profile,
+                                                        const ClosedLoopSummary* modes) {
+  std::vector<ShaperSpec> specs = s.profile.shaper;
+  if (profile.shaper) {
+    if (specs.empty()) specs.push_back(ShaperSpec{std::nullopt, std::nullopt, 0.0, 0});  // the dominant mode
+    for (auto& spec : specs) spec.type = profile.shaper;
+  } else if (specs.empty() || !specs.front().type) {
+    return std::optional<planners::Shaper>{};
+  }
+  std::optional<planners::Shaper> out;
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    const ShaperSpec& spec = specs[i];
+    std::string key = where(s) + ": profile.shaper";
+    if (s.profile.shaper.size() > 1) {
+      key += '[';
+      key += std::to_string(i);
+      key += ']';
+    }
+    double f = 0, zeta = 0;
+    std::string target;
+    if (spec.frequency_hz) {
+      f = *spec.frequency_hz;
+      zeta = spec.damping_ratio;
+    } else {
+      const int k = *spec.mode;
+      const std::string name = k == 0 ? "the dominant mode" : "mode " + std::to_string(k);
+      if (modes == nullptr || modes->goal.frequency.empty()) {
+        return Error{key + ": " + name + ": the model has no closed-loop modes (a rigid robot): give frequency_hz"};
+      }
+      if (k == 0) {
+        if (!modes->dominant_natural_frequency) return Error{key + ": no closed-loop mode moves the tool"};
+        f = *modes->dominant_natural_frequency;
+        zeta = *modes->dominant_damping_ratio;
+      } else {
+        if (static_cast<std::size_t>(k) > modes->goal.frequency.size()) {
+          return Error{key + ".mode: " + std::to_string(k) + ": the model has " +
+                       std::to_string(modes->goal.frequency.size()) + " closed-loop modes at the goal"};
+        }
+        f = modes->goal.natural_frequency[k - 1];
+        zeta = modes->goal.damping_ratio[k - 1];
+      }
+      target = " (" + name + ": " + format_number(f) + " Hz, zeta " + format_number(zeta) + ")";
+    }
+    auto d = planners::design_shaper(*spec.type, f, zeta);
+    if (!d) return Error{key + target + ": " + d.error().message};
+    out = out ? planners::convolve(*out, *d) : std::move(d).value();
+  }
+  return out;
+}
+
+namespace {
+
+// the plan of `profile` shaped as scenario_shaper says
+Result<planners::JointTrajectory> shaped(const Scenario& s, planners::JointTrajectory traj, const ProfileName& name,
+                                         const ClosedLoopSummary* modes) {
+  auto shaper = scenario_shaper(s, name, modes);
+  if (!shaper) return shaper.error();
+  if (!*shaper) return traj;
+  auto out = planners::shape(traj, **shaper);
+  if (!out) return Error{where(s) + ": profile.shaper: " + out.error().message};
+  return out;
+}
+
+}  // namespace
+
+Result<PathPlan> plan_path(const Scenario& s, const Robot& robot, const std::string& profile,
+                           const ClosedLoopSummary* modes) {
+  auto name = parse_profile_name(profile);
+  if (!name) return Error{where(s) + ": " + name.error().message};
+  const auto family = planners::path_family_from_name(name->family);
   if (!family) {
     return Error{where(s) + ": profile.type: '" + profile + "' is not a via-point profile (a path scenario takes " +
                  planners::path_family_names(", ") + ")"};
@@ -312,6 +380,10 @@ Result<PathPlan> plan_path(const Scenario& s, const Robot& robot, const std::str
     }
   }
 
+  auto shaped_traj = shaped(s, std::move(*traj), *name, modes);
+  if (!shaped_traj) return shaped_traj.error();
+  traj = std::move(shaped_traj).value();
+
   // the report: this profile's own peaks and jerk, the optimizer's figures
   PlannerSummary r;
   r.times = optimum->times;
@@ -331,15 +403,18 @@ Result<PathPlan> plan_path(const Scenario& s, const Robot& robot, const std::str
   return PathPlan{std::move(*traj), std::move(optimum).value(), std::move(r)};
 }
 
-Result<planners::JointTrajectory> plan_scenario(const Scenario& s, const Robot& robot, const std::string& profile) {
+Result<planners::JointTrajectory> plan_scenario(const Scenario& s, const Robot& robot, const std::string& profile,
+                                                const ClosedLoopSummary* modes) {
   if (s.cartesian) {
-    auto plan = plan_path(s, robot, profile);
+    auto plan = plan_path(s, robot, profile, modes);
     if (!plan) return plan.error();
     return std::move(plan->trajectory);
   }
-  const auto family = planners::family_from_name(profile);
+  auto name = parse_profile_name(profile);
+  if (!name) return Error{where(s) + ": " + name.error().message};
+  const auto family = planners::family_from_name(name->family);
   if (!family) {
-    const bool is_via = planners::path_family_from_name(profile).has_value();
+    const bool is_via = planners::path_family_from_name(name->family).has_value();
     return Error{where(s) + ": profile.type: '" + profile + "' is not a point-to-point profile (" +
                  planners::family_names() + ")" + (is_via ? "; via-point profiles need a `path:` block" : "")};
   }
@@ -352,7 +427,7 @@ Result<planners::JointTrajectory> plan_scenario(const Scenario& s, const Robot& 
   }
   auto traj = planners::plan_synchronized(*family, axes, s.profile.duration);
   if (!traj) return Error{where(s) + ": profile (" + profile + "): " + traj.error().message};
-  return traj;
+  return shaped(s, std::move(traj).value(), *name, modes);
 }
 
 Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_override, const std::string& out_dir,
@@ -380,15 +455,6 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
   RunDisturbances disturbances;
   std::optional<Robot> changed_plant;
   if (auto e = prepare_disturbances(s, *compliant, disturbances, changed_plant)) return *e;
-  // the plan
-  std::optional<PathPlan> path_plan;
-  if (s.cartesian) {
-    auto plan = plan_path(s, *robot, profile);
-    if (!plan) return plan.error();
-    path_plan = std::move(plan).value();
-  }
-  auto traj = path_plan ? Result<planners::JointTrajectory>(path_plan->trajectory) : plan_scenario(s, *robot, profile);
-  if (!traj) return traj.error();
   auto controller = make_controller(s.controller, *compliant);
   if (!controller) return Error{where(s) + ": " + controller.error().message};
   // the plant at rest at the goal (the settling target) and its vibration modes
@@ -402,6 +468,17 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
     if (!closed) return Error{where(s) + ": closed-loop modes: " + closed.error().message};
     model->closed_loop = std::move(closed).value();
   }
+  // the plan (after the modes: a shaper may be designed on one)
+  const ClosedLoopSummary* modes = model->closed_loop ? &*model->closed_loop : nullptr;
+  std::optional<PathPlan> path_plan;
+  if (s.cartesian) {
+    auto plan = plan_path(s, *robot, profile, modes);
+    if (!plan) return plan.error();
+    path_plan = std::move(plan).value();
+  }
+  auto traj = path_plan ? Result<planners::JointTrajectory>(path_plan->trajectory)
+                        : plan_scenario(s, *robot, profile, modes);
+  if (!traj) return traj.error();
   if (changed_plant) {
     // a lighter payload raises the compliant plant's modes: the timestep must suit both
     RestPose changed_rest(*changed_plant);

@@ -21,9 +21,82 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// one entry of profile.shaper at `path`
+Err read_shaper(const YamlReader& r, const YAML::Node& n, const std::string& path, ShaperSpec& out) {
+  if (!n.IsMap()) return r.error(n, path, "expected a mapping {type, frequency_hz, damping_ratio} or {type, mode}");
+  if (auto e = r.known_keys(n, path, {"type", "frequency_hz", "damping_ratio", "mode"})) return e;
+  if (present(n["type"])) {
+    std::string name;
+    if (auto e = r.text(n["type"], path + ".type", name)) return e;
+    out.type = planners::shaper_from_name(name);
+    if (!out.type) {
+      return r.error(n["type"], path + ".type",
+                     "'" + name + "' is not a shaper (" + planners::shaper_names(", ") + ")");
+    }
+  }
+  const bool freq = present(n["frequency_hz"]), mode = present(n["mode"]);
+  if (freq == mode) {
+    return r.error(n, path,
+                   freq ? "give either frequency_hz or mode, not both"
+                        : "missing the mode to shape for: frequency_hz (with damping_ratio) or mode (1, 2, ... or "
+                          "dominant)");
+  }
+  if (freq) {
+    double f;
+    if (auto e = r.positive(n["frequency_hz"], path + ".frequency_hz", f)) return e;
+    out.frequency_hz = f;
+    if (present(n["damping_ratio"])) {
+      if (auto e = r.number(n["damping_ratio"], path + ".damping_ratio", out.damping_ratio)) return e;
+      if (!(out.damping_ratio >= 0 && out.damping_ratio < 1)) {
+        return r.error(n["damping_ratio"], path + ".damping_ratio",
+                       format_number(out.damping_ratio) + " must be in [0, 1)");
+      }
+    }
+    return std::nullopt;
+  }
+  if (present(n["damping_ratio"])) {
+    return r.error(n["damping_ratio"], path + ".damping_ratio",
+                   "comes from the model's mode: give it with frequency_hz only");
+  }
+  std::string m;
+  if (auto e = r.text(n["mode"], path + ".mode", m)) return e;
+  if (m == "dominant") {
+    out.mode = 0;
+    return std::nullopt;
+  }
+  int k = 0;
+  const auto [end, ec] = std::from_chars(m.data(), m.data() + m.size(), k);
+  if (ec != std::errc() || end != m.data() + m.size() || k < 1) {
+    return r.error(n["mode"], path + ".mode", "'" + m + "' is not a mode number (1, 2, ...) or dominant");
+  }
+  out.mode = k;
+  return std::nullopt;
+}
+
 Err read_profile(const YamlReader& r, const YAML::Node& n, ProfileSpec& p) {
-  if (auto e = r.known_keys(n, "profile", {"type", "duration", "vmax", "amax", "jmax", "weight_time", "weight_jerk"})) {
+  if (auto e = r.known_keys(n, "profile",
+                            {"type", "duration", "vmax", "amax", "jmax", "weight_time", "weight_jerk", "shaper"})) {
     return e;
+  }
+  if (present(n["shaper"])) {
+    const YAML::Node& sh = n["shaper"];
+    if (sh.IsSequence()) {
+      if (sh.size() == 0) return r.error(sh, "profile.shaper", "an empty list: give one shaper or leave the key out");
+      for (std::size_t i = 0; i < sh.size(); ++i) {
+        ShaperSpec spec;
+        if (auto e = read_shaper(r, sh[i], "profile.shaper[" + std::to_string(i) + "]", spec)) return e;
+        p.shaper.push_back(spec);
+      }
+    } else {
+      ShaperSpec spec;
+      if (auto e = read_shaper(r, sh, "profile.shaper", spec)) return e;
+      p.shaper.push_back(spec);
+    }
+    for (const auto& spec : p.shaper) {
+      if (spec.type.has_value() != p.shaper.front().type.has_value()) {
+        return r.error(sh, "profile.shaper", "either every entry names its type or none does");
+      }
+    }
   }
   if (present(n["type"])) {
     if (auto e = r.text(n["type"], "profile.type", p.type)) return e;
@@ -575,6 +648,18 @@ Result<Scenario> read_scenario(const YamlReader& r, const YAML::Node& root, cons
 }
 
 }  // namespace
+
+Result<ProfileName> parse_profile_name(std::string_view name) {
+  const auto plus = name.find('+');
+  if (plus == std::string_view::npos) return ProfileName{std::string(name), std::nullopt};
+  const std::string_view shaper = name.substr(plus + 1);
+  const auto type = planners::shaper_from_name(shaper);
+  if (!type) {
+    return Error{"profile '" + std::string(name) + "': '" + std::string(shaper) + "' after the + is not a shaper (" +
+                 planners::shaper_names(", ") + ")"};
+  }
+  return ProfileName{std::string(name.substr(0, plus)), type};
+}
 
 const char* controller_name(ControllerType type) {
   switch (type) {

@@ -228,7 +228,9 @@ Result<SweepPlan> parse_sweep_plan(const std::string& text, const std::string& s
     for (const auto& value : axis.values) {
       if (!distinct.insert(value).second) return r.error(v, path, "the value " + value + " appears twice");
       if (axis.key == "profile") {
-        if (!planners::family_from_name(value)) {
+        const auto name = parse_profile_name(value);
+        if (!name) return r.error(v, path, name.error().message);
+        if (!planners::family_from_name(name->family)) {
           return r.error(v, path, "'" + value + "' is not a point-to-point profile (" + planners::family_names() + ")");
         }
         continue;

@@ -363,6 +363,58 @@ TEST(OscillatorTest, ResidualCurveFromTheAccelerationTransformMatchesSimulation)
   RecordProperty("curve_worst_error_percent", std::to_string(worst * 100));
 }
 
+TEST(OscillatorTest, ShaperSensitivityCurvesMatchSimulation) {
+  // The sensitivity curve of each shaper: the residual of the shaped trapezoid as a fraction
+  // of the unshaped one's, against r = f / f_design, the shaper designed at 2 Hz (zeta as the
+  // oscillator's). Three ways:
+  //   phasors    V(r) = shaper_residual (the impulses' transform on the mode's pole);
+  //   transform  residual_amplitude(shaped) / residual_amplitude(unshaped): the Laplace
+  //              transform of the convolved piecewise-polynomial acceleration, other algebra
+  //              for the same quantity (to 1e-9);
+  //   simulated  trajsim's runs of both, fitted on the hold window (the 2%: of V where
+  //              V >= 0.1, else 0.2% of the unshaped residual, as above).
+  // The trapezoid: amax 1, vmax 0.13 (t_a = 0.13 s), 0.0377 m (t_a + t_v = 0.29 s), so that its
+  // own residual 4 amax |sin(pi f t_a) sin(pi f (t_a + t_v))| / w^2 has no zero for f in
+  // [1, 3] Hz. r = 0.5 .. 1.5 in steps of 0.1, zeta 0 and 0.05.
+  const double f_design = 2.0;
+  std::printf("%-9s %5s %5s %10s %10s %8s\n", "shaper", "zeta", "r", "V_phasor", "V_sim", "err[%]");
+  double worst = 0;
+  for (double zeta : {0.0, 0.05}) {
+    for (int k = 0; k <= 10; ++k) {
+      const double r = 0.5 + 0.1 * k, f = r * f_design, w = 2 * pi * f;
+      Scenario s = load_scenario(source_dir() + "/scenarios/validation/oscillator.yaml").value();
+      s.compliance.frequency_hz = f;
+      s.compliance.damping_ratio = zeta;
+      s.profile.vmax = {0.13};
+      s.profile.amax = {kAmax};
+      s.goal = {0.13 * 0.29};
+      s.hold = 4 / f;
+      const Simulation plain = simulate(s, "trapezoidal");
+      const double r_plain = residual_amplitude(plain.traj.axis(0), f, zeta);
+      const double r_plain_sim = fitted_amplitude(plain, s.goal[0], w, zeta);
+      for (planners::ShaperType type : planners::kShaperTypes) {
+        s.profile.shaper = {ShaperSpec{type, f_design, zeta, std::nullopt}};
+        const Simulation shaped = simulate(s, "trapezoidal");
+        const planners::Shaper shaper = planners::design_shaper(type, f_design, zeta).value();
+        const double v_phasor = planners::shaper_residual(shaper, f, zeta);
+        const double v_transform = residual_amplitude(shaped.traj.axis(0), f, zeta) / r_plain;
+        EXPECT_NEAR(v_transform, v_phasor, kClosedFormTol) << planners::shaper_name(type) << " r " << r;
+        const double v_sim = fitted_amplitude(shaped, s.goal[0], w, zeta) / r_plain_sim;
+        const double err = std::abs(v_sim - v_phasor) / std::max(v_phasor, kZeroFloor);
+        EXPECT_LE(err, kResidualTol) << planners::shaper_name(type) << " zeta " << zeta << " r " << r << ": phasors "
+                                     << v_phasor << ", simulated " << v_sim;
+        worst = std::max(worst, err);
+        if (k % 5 == 0) {
+          std::printf("%-9s %5.2f %5.2f %10.6f %10.6f %8.4f\n", planners::shaper_name(type), zeta, r, v_phasor, v_sim,
+                      err * 100);
+        }
+      }
+    }
+  }
+  std::printf("worst error %.4f %%\n", worst * 100);
+  RecordProperty("shaper_curve_worst_error_percent", std::to_string(worst * 100));
+}
+
 TEST(OscillatorTest, TheShippedScenarioRunsEndToEndWithItsStatedResiduals) {
   // scenarios/validation/oscillator.yaml as `trajsim run` runs it: f = 2 Hz, undamped;
   // trapezoid t_a = 0.75 s (1.5 periods), t_a + t_v = 1.25 s (2.5 periods):

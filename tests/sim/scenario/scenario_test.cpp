@@ -164,7 +164,7 @@ TEST(ScenarioTest, ErrorsNameFileLineAndKeyPath) {
   EXPECT_EQ(
       error_of("robot: a.xml\nstart: [0]\ngoal: [1]\nprofile: {type: quintic, vmaxx: 1}\ncontroller: {kp: 1, kd: 1}\n"),
       "s.yaml:4: profile.vmaxx: unknown key (known here: type, duration, vmax, amax, jmax, weight_time, "
-      "weight_jerk)");
+      "weight_jerk, shaper)");
   EXPECT_EQ(error_of(base + "timestep: fast\n"), "s.yaml:6: timestep: expected a number, got 'fast'");
   EXPECT_EQ(error_of(base + "timestep: 0\n"), "s.yaml:6: timestep: 0 must be positive");
   EXPECT_EQ(error_of(base + "hold: -1\n"), "s.yaml:6: hold: -1 must not be negative");
@@ -447,6 +447,78 @@ TEST(ScenarioTest, ServoControllerTakesBandwidthsAndRefusesGains) {
             "s.yaml:5: controller.velocity_bandwidth: 100 Hz at control_period 0.001 s: 2 pi f h = 0.628 is "
             "above 0.5 (the sampled loop loses its phase margin); raise the drive rate or lower the bandwidth");
   EXPECT_EQ(error_of(head + fast + "timestep: 0.0005\ncontrol_period: 0.0005\n"), "(no error)");
+}
+
+}  // namespace
+}  // namespace trajsim::sim
+
+namespace trajsim::sim {
+namespace {
+
+std::string with_shaper(const std::string& shaper) {
+  return "robot: arm.xml\nstart: [0]\ngoal: [1]\nprofile:\n  type: trapezoidal\n  vmax: 1\n  amax: 2\n  shaper: " +
+         shaper + "\ncontroller: {type: pd, kp: 100, kd: 10}\n";
+}
+
+TEST(ScenarioTest, ShaperBlockInEveryForm) {
+  auto s = parse_scenario(with_shaper("{type: zvd, frequency_hz: 9.8, damping_ratio: 0.04}"), "s.yaml", "/base");
+  ASSERT_TRUE(s) << s.error().message;
+  ASSERT_EQ(s->profile.shaper.size(), 1u);
+  EXPECT_EQ(s->profile.shaper[0].type, planners::ShaperType::zvd);
+  EXPECT_EQ(s->profile.shaper[0].frequency_hz, 9.8);
+  EXPECT_EQ(s->profile.shaper[0].damping_ratio, 0.04);
+  EXPECT_FALSE(s->profile.shaper[0].mode);
+  s = parse_scenario(with_shaper("[{type: zv, mode: 1}, {type: ei, mode: dominant}]"), "s.yaml", "/base");
+  ASSERT_TRUE(s) << s.error().message;
+  ASSERT_EQ(s->profile.shaper.size(), 2u);
+  EXPECT_EQ(s->profile.shaper[0].mode, 1);
+  EXPECT_EQ(s->profile.shaper[1].mode, 0);
+  EXPECT_EQ(s->profile.shaper[1].type, planners::ShaperType::ei);
+  s = parse_scenario(with_shaper("{frequency_hz: 5}"), "s.yaml", "/base");  // a target only
+  ASSERT_TRUE(s) << s.error().message;
+  EXPECT_FALSE(s->profile.shaper[0].type);
+  EXPECT_EQ(s->profile.shaper[0].damping_ratio, 0.0);
+}
+
+TEST(ScenarioTest, ShaperMistakesNameTheKey) {
+  EXPECT_EQ(error_of(with_shaper("{type: zzv, frequency_hz: 5}")),
+            "s.yaml:8: profile.shaper.type: 'zzv' is not a shaper (zv, zvd, zvdd, mzv, ei, 2hump_ei)");
+  EXPECT_EQ(error_of(with_shaper("{type: zv}")),
+            "s.yaml:8: profile.shaper: missing the mode to shape for: frequency_hz (with damping_ratio) or mode (1, "
+            "2, ... or dominant)");
+  EXPECT_EQ(error_of(with_shaper("{type: zv, frequency_hz: 5, mode: 1}")),
+            "s.yaml:8: profile.shaper: give either frequency_hz or mode, not both");
+  EXPECT_EQ(error_of(with_shaper("{type: zv, frequency_hz: -5}")),
+            "s.yaml:8: profile.shaper.frequency_hz: -5 must be positive");
+  EXPECT_EQ(error_of(with_shaper("{type: zv, frequency_hz: 5, damping_ratio: 1}")),
+            "s.yaml:8: profile.shaper.damping_ratio: 1 must be in [0, 1)");
+  EXPECT_EQ(error_of(with_shaper("{type: zv, mode: 1, damping_ratio: 0.1}")),
+            "s.yaml:8: profile.shaper.damping_ratio: comes from the model's mode: give it with frequency_hz only");
+  EXPECT_EQ(error_of(with_shaper("{type: zv, mode: 0}")),
+            "s.yaml:8: profile.shaper.mode: '0' is not a mode number (1, 2, ...) or dominant");
+  EXPECT_EQ(error_of(with_shaper("[{type: zv, mode: 1}, {mode: 2}]")),
+            "s.yaml:8: profile.shaper: either every entry names its type or none does");
+  EXPECT_EQ(error_of(with_shaper("[{type: zv, mode: 1}, {type: zv, frequency: 2}]")),
+            "s.yaml:8: profile.shaper[1].frequency: unknown key (known here: type, frequency_hz, damping_ratio, mode)");
+  EXPECT_EQ(error_of(with_shaper("[]")),
+            "s.yaml:8: profile.shaper: an empty list: give one shaper or leave the key out");
+  EXPECT_EQ(error_of(with_shaper("zvd")),
+            "s.yaml:8: profile.shaper: expected a mapping {type, frequency_hz, damping_ratio} or {type, mode}");
+}
+
+TEST(ScenarioTest, ProfileNamesTakeAShaperAfterAPlus) {
+  auto n = parse_profile_name("trapezoidal+zvd");
+  ASSERT_TRUE(n) << n.error().message;
+  EXPECT_EQ(n->family, "trapezoidal");
+  EXPECT_EQ(n->shaper, planners::ShaperType::zvd);
+  n = parse_profile_name("scurve");
+  ASSERT_TRUE(n);
+  EXPECT_EQ(n->family, "scurve");
+  EXPECT_FALSE(n->shaper);
+  n = parse_profile_name("scurve+zdd");
+  ASSERT_FALSE(n);
+  EXPECT_EQ(n.error().message,
+            "profile 'scurve+zdd': 'zdd' after the + is not a shaper (zv, zvd, zvdd, mzv, ei, 2hump_ei)");
 }
 
 }  // namespace

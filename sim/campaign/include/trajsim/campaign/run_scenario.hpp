@@ -3,10 +3,12 @@
 #pragma once
 
 #include <atomic>
+#include <optional>
 #include <string>
 
 #include "trajsim/planners/bspline5_optimizer.hpp"
 #include "trajsim/planners/joint_trajectory.hpp"
+#include "trajsim/planners/shaper.hpp"
 #include "trajsim/model/robot.hpp"
 #include "trajsim/scenario/scenario.hpp"
 #include "trajsim/records/summary.hpp"
@@ -38,12 +40,24 @@ inline constexpr double kLspbBlendFraction = 0.5;
 /// (weights profile.weight_time / weight_jerk, limits scenario_limits);
 /// cubic_spline and lspb pass the via points at the same times, so all three
 /// run for the same execution time. Errors name the key.
-Result<PathPlan> plan_path(const Scenario& s, const Robot& robot, const std::string& profile);
+/// `profile` may carry a shaper (parse_profile_name); the report is of the shaped reference.
+Result<PathPlan> plan_path(const Scenario& s, const Robot& robot, const std::string& profile,
+                           const ClosedLoopSummary* modes = nullptr);
 
-/// Plans the scenario's move on the robot with the given profile family name:
-/// a point-to-point family for start/goal scenarios, a via-point family
-/// (plan_path) for path scenarios. Limits are scenario_limits(). Errors name the key.
-Result<planners::JointTrajectory> plan_scenario(const Scenario& s, const Robot& robot, const std::string& profile);
+/// The input shaper a run of `profile` uses: none when neither the name's suffix nor typed
+/// `profile.shaper` entries ask for one; else every entry's design (the suffix's type, if
+/// any, in place of the entry's; no entries and a suffix: one on the dominant mode) on its
+/// frequency or on the closed-loop mode it names in `modes` (the goal's), convolved in order.
+/// Errors name the key: a mode the model lacks, no modes (a rigid robot), an unstable mode.
+Result<std::optional<planners::Shaper>> scenario_shaper(const Scenario& s, const ProfileName& profile,
+                                                        const ClosedLoopSummary* modes);
+
+/// Plans the scenario's move on the robot with the given profile name: a point-to-point
+/// family for start/goal scenarios, a via-point family (plan_path) for path scenarios, then
+/// shapes it (scenario_shaper; `modes` are needed for shapers designed on a mode). Limits
+/// are scenario_limits(). Errors name the key.
+Result<planners::JointTrajectory> plan_scenario(const Scenario& s, const Robot& robot, const std::string& profile,
+                                                const ClosedLoopSummary* modes = nullptr);
 
 /// Per joint int (d^3 q/dt^3)^2 dt of a trajectory, exact for its polynomial
 /// segments (5-point Gauss–Legendre: exact to degree 9, septics' jerk squared is 8).

@@ -12,9 +12,35 @@
 #include <vector>
 
 #include "trajsim/planners/result.hpp"
+#include "trajsim/planners/shaper.hpp"
 #include "trajsim/scenario/cartesian_path.hpp"
 
 namespace trajsim::sim {
+
+/// One input shaper of `profile.shaper` (planners/shaper.hpp): its design and the mode it is
+/// designed for, a frequency given or a closed-loop mode of the model.
+struct ShaperSpec {
+  /// The design; unset, the entry is only the design target of profile names with a suffix
+  /// (`trapezoidal+zvd`), and profiles named without one are not shaped.
+  std::optional<planners::ShaperType> type;
+  std::optional<double> frequency_hz;  //!< the mode's natural frequency [Hz], or
+  double damping_ratio = 0;            //!< its damping ratio in [0, 1) (with frequency_hz)
+  /// or the model's closed-loop mode at the goal (summary.json model.closed_loop_modes):
+  /// 1, 2, ... in ascending frequency, or 0 for the dominant one (`mode: dominant`)
+  std::optional<int> mode;
+};
+
+/// A profile name as --profile, --profiles and checks take it: a family, optionally with a
+/// shaper design after a '+' (`trapezoidal+zvd`: the trapezoid shaped by ZVD designed on the
+/// scenario's `profile.shaper` targets, or on the dominant closed-loop mode without them).
+struct ProfileName {
+  std::string family;
+  std::optional<planners::ShaperType> shaper;
+};
+
+/// Splits `name` at its '+'. Errors: an unknown shaper after it (the family is checked by
+/// the planner that takes it).
+Result<ProfileName> parse_profile_name(std::string_view name);
 
 /// The motion profile and its limits (`profile:`).
 struct ProfileSpec {
@@ -25,6 +51,8 @@ struct ProfileSpec {
   double weight_time = 1.0;
   /// Path scenarios: W_J, per unit of sum_j int (q_j''')^2 dt [s^5/rad^2], >= 0.
   double weight_jerk = 1e-3;
+  /// `shaper:` (a mapping, or a list of them for several modes: their shapers convolved).
+  std::vector<ShaperSpec> shaper;
 };
 
 /// The controllers (the registry): a controller is a value here with one name, its
