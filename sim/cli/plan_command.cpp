@@ -17,6 +17,7 @@
 #include "trajsim/planners/polynomial.hpp"
 #include "trajsim/planners/bspline5.hpp"
 #include "trajsim/planners/bspline5_optimizer.hpp"
+#include "trajsim/planners/shaper.hpp"
 #include "trajsim/planners/via_points.hpp"
 
 namespace trajsim::cli {
@@ -41,7 +42,56 @@ struct PlanOptions {
   bool json = false;
   std::string samples;
   std::optional<double> dt;
+  std::vector<std::string> shapers;  // --shaper TYPE:FREQ_HZ[:ZETA], convolved in order
 };
+
+// --shaper TYPE:FREQ_HZ[:ZETA]
+Result<planners::Shaper> parse_shaper(const std::string& text) {
+  const std::string flag = "--shaper = '" + text + "'";
+  std::vector<std::string> parts;
+  std::size_t at = 0;
+  while (true) {
+    const auto colon = text.find(':', at);
+    parts.push_back(text.substr(at, colon == std::string::npos ? std::string::npos : colon - at));
+    if (colon == std::string::npos) break;
+    at = colon + 1;
+  }
+  if (parts.size() < 2 || parts.size() > 3) {
+    return Error{flag + ": expected TYPE:FREQUENCY_HZ[:DAMPING_RATIO], e.g. zvd:9.8:0.04"};
+  }
+  const auto type = planners::shaper_from_name(parts[0]);
+  if (!type) return Error{flag + ": '" + parts[0] + "' is not a shaper (" + planners::shaper_names(", ") + ")"};
+  auto number = [&](const std::string& field, const std::string& value) -> Result<double> {
+    auto v = parse_list(field, value);
+    if (!v) return Error{flag + ": " + v.error().message};
+    if (v->size() != 1) return Error{flag + ": " + field + ": one number"};
+    return (*v)[0];
+  };
+  auto f = number("frequency_hz", parts[1]);
+  if (!f) return f.error();
+  double zeta = 0;
+  if (parts.size() == 3) {
+    auto z = number("damping_ratio", parts[2]);
+    if (!z) return z.error();
+    zeta = *z;
+  }
+  auto d = planners::design_shaper(*type, *f, zeta);
+  if (!d) return Error{flag + ": " + d.error().message};
+  return d;
+}
+
+// the largest step of the acceleration between phases and at the ends (a jerk impulse: the
+// trapezoid's and LSPB's, and what a shaper leaves of them); 0 for a profile continuous in a
+// (up to rounding: 1e-9 of the peak acceleration)
+double largest_acceleration_step(const Profile& p) {
+  const auto& segs = p.segments();
+  double step = std::abs(segs.front().eval(0).a);
+  for (std::size_t i = 0; i + 1 < segs.size(); ++i) {
+    step = std::max(step, std::abs(segs[i].eval(segs[i].duration).a - segs[i + 1].eval(0).a));
+  }
+  step = std::max(step, std::abs(segs.back().eval(segs.back().duration).a - p.end_state().a));
+  return step > 1e-9 * p.peaks().acceleration ? step : 0.0;  // rounding is no step
+}
 
 // a list flag: empty text means "not given"; one value broadcasts to every axis
 Result<std::vector<double>> axis_values(const std::string& flag, const std::string& text, size_t axes,
@@ -175,6 +225,7 @@ nlohmann::ordered_json axis_json(const Profile& p, const std::string& profile) {
   j["profile"] = profile;
   j["duration"] = p.duration();
   j["peak"] = {{"velocity", pk.velocity}, {"acceleration", pk.acceleration}, {"jerk", pk.jerk}};
+  j["acceleration_step"] = largest_acceleration_step(p);
   j["phases"] = nlohmann::ordered_json::array();
   for (const auto& s : p.segments()) {
     j["phases"].push_back({{"name", s.name}, {"start", s.start}, {"duration", s.duration}});
@@ -191,6 +242,10 @@ void print_table(const JointTrajectory& traj, const std::string& profile) {
     if (traj.size() > 1) std::printf("\naxis %zu\n", i);
     std::printf("  peak |v| %-14s |a| %-14s |j| %s\n", format_number(pk.velocity).c_str(),
                 format_number(pk.acceleration).c_str(), format_number(pk.jerk).c_str());
+    if (const double step = largest_acceleration_step(p); step > 0) {
+      std::printf("  largest acceleration step %s (a jerk impulse; |j| is the peak between the steps)\n",
+                  format_number(step).c_str());
+    }
     std::printf("  %-14s %-22s %-22s\n", "phase", "start [s]", "duration [s]");
     for (const auto& s : p.segments()) {
       std::printf("  %-14s %-22s %-22s\n", s.name, format_number(s.start).c_str(), format_number(s.duration).c_str());
@@ -254,6 +309,21 @@ int run_plan(const PlanOptions& o) {
                            planners::path_family_names() + ")"});
   }
   if (!traj) return fail(cmd, traj.error());
+  // the label: the profile and its shapers (trapezoidal+zvd), which also drops the
+  // coefficients a polynomial family prints of its one segment
+  std::string label = o.profile;
+  std::optional<planners::Shaper> shaper;
+  for (const auto& text : o.shapers) {
+    auto d = parse_shaper(text);
+    if (!d) return fail(cmd, d.error());
+    shaper = shaper ? planners::convolve(*shaper, *d) : std::move(d).value();
+    label += "+" + text.substr(0, text.find(':'));
+  }
+  if (shaper) {
+    auto shaped = planners::shape(*traj, *shaper);
+    if (!shaped) return fail(cmd, Error{"--shaper: " + shaped.error().message});
+    traj = std::move(shaped).value();
+  }
 
   if (!o.samples.empty()) {
     if (!o.dt) return fail(cmd, Error{"--dt: required with --samples"});
@@ -262,16 +332,30 @@ int run_plan(const PlanOptions& o) {
   if (o.json) {
     nlohmann::ordered_json j;
     if (traj->size() == 1) {
-      j = axis_json(traj->axis(0), o.profile);
+      j = axis_json(traj->axis(0), label);
     } else {
-      j["profile"] = o.profile;
+      j["profile"] = label;
       j["duration"] = traj->duration();
       j["axes"] = nlohmann::ordered_json::array();
-      for (const auto& p : traj->axes()) j["axes"].push_back(axis_json(p, o.profile));
+      for (const auto& p : traj->axes()) j["axes"].push_back(axis_json(p, label));
+    }
+    if (shaper) {
+      j["shaper"] = {{"duration", shaper->duration()}, {"impulses", nlohmann::ordered_json::array()}};
+      for (const auto& i : shaper->impulses)
+        j["shaper"]["impulses"].push_back({{"amplitude", i.amplitude}, {"time", i.time}});
     }
     std::printf("%s\n", j.dump(2).c_str());
   } else {
-    print_table(*traj, o.profile);
+    if (shaper) {
+      std::printf("shaper: %zu impulses over %s s (the move is that much longer)\n", shaper->impulses.size(),
+                  format_number(shaper->duration()).c_str());
+      std::printf("  %-22s %-22s\n", "amplitude", "time [s]");
+      for (const auto& i : shaper->impulses) {
+        std::printf("  %-22s %-22s\n", format_number(i.amplitude).c_str(), format_number(i.time).c_str());
+      }
+      std::printf("\n");
+    }
+    print_table(*traj, label);
   }
   return 0;
 }
@@ -289,6 +373,9 @@ std::function<int()> add_plan_command(CLI::App& app) {
       "Via points (cubic_spline, lspb): --via 'q,q;q,q' holds the interior points (';' between\n"
       "points), --times one time per point from 0, --blend the LSPB blend time(s). bspline5\n"
       "without --times chooses them: min W_T T + W_J sum int jerk^2 under --vmax/--amax/--jmax.\n"
+      "--shaper zvd:9.8:0.04 convolves the move with an input shaper for a 9.8 Hz mode of damping\n"
+      "ratio 0.04 (the move ends later by the shaper's length); the impulses are printed first.\n"
+      "A shaped polynomial has many segments: its one-segment coefficients are not printed.\n"
       "Exit status: 0 ok, 2 bad input (one line on stderr naming the field and the rule).");
   plan->add_option("--profile", o->profile,
                    "cubic | quintic | septic | trapezoidal | scurve | cubic_spline | lspb | bspline5")
@@ -311,6 +398,9 @@ std::function<int()> add_plan_command(CLI::App& app) {
   plan->add_flag("--json", o->json, "print one JSON object instead of the table");
   plan->add_option("--samples", o->samples, "write samples to this CSV (t,q,v,a,j per axis)");
   plan->add_option("--dt", o->dt, "sample period for --samples [s]");
+  plan->add_option("--shaper", o->shapers,
+                   "TYPE:FREQUENCY_HZ[:DAMPING_RATIO]: shape the move (zv zvd zvdd mzv ei 2hump_ei); repeat for "
+                   "several modes (convolved)");
   return [o] { return run_plan(*o); };
 }
 

@@ -115,6 +115,40 @@ TEST(PlanCommandTest, ViaPointProfiles) {
   EXPECT_EQ(nlohmann::json::parse(r.out)["phases"].size(), 5u);  // blend linear blend linear blend
 }
 
+TEST(PlanCommandTest, ShapedMoveListsItsImpulsesAndIsTheKnownZvTrapezoid) {
+  // tests/planners/shaper_test.cpp's worked case: a 2 m trapezoid at 1 m/s, 2 m/s^2 shaped by an
+  // undamped ZV at 1 Hz (halves at 0 and 0.5 s) is the trapezoid with half the acceleration
+  // over twice the time: 3 s, |a| 1, acceleration steps of 1
+  auto r = run_command(plan("--profile trapezoidal --q0 0 --qf 2 --vmax 1 --amax 2 --shaper zv:1 --json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["profile"], "trapezoidal+zv");
+  EXPECT_NEAR(j["duration"].get<double>(), 3.0, 1e-12);
+  EXPECT_NEAR(j["peak"]["velocity"].get<double>(), 1.0, 1e-12);
+  EXPECT_NEAR(j["peak"]["acceleration"].get<double>(), 1.0, 1e-12);
+  EXPECT_NEAR(j["acceleration_step"].get<double>(), 1.0, 1e-12);
+  ASSERT_EQ(j["shaper"]["impulses"].size(), 2u);
+  EXPECT_NEAR(j["shaper"]["impulses"][1]["amplitude"].get<double>(), 0.5, 1e-15);
+  EXPECT_NEAR(j["shaper"]["impulses"][1]["time"].get<double>(), 0.5, 1e-15);
+  EXPECT_NEAR(j["shaper"]["duration"].get<double>(), 0.5, 1e-15);
+  // two modes: the shapers convolved (2 x 3 impulses), the move longer by both lengths
+  r = run_command(
+      plan("--profile scurve --q0 0 --qf 1 --vmax 1 --amax 4 --jmax 40 --shaper zv:4 --shaper "
+           "zvd:10:0.05 --json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["profile"], "scurve+zv+zvd");
+  EXPECT_EQ(j["shaper"]["impulses"].size(), 6u);
+  const double len = 0.125 + 1 / (10 * std::sqrt(1 - 0.05 * 0.05));
+  EXPECT_NEAR(j["shaper"]["duration"].get<double>(), len, 1e-15);
+  EXPECT_EQ(j["acceleration_step"].get<double>(), 0.0);  // an S-curve's acceleration stays continuous
+  // the table prints the impulses first
+  r = run_command(plan("--profile trapezoidal --q0 0 --qf 2 --vmax 1 --amax 2 --shaper zv:1"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("shaper: 2 impulses over 0.5 s", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find("trapezoidal+zv: duration 3 s"), std::string::npos) << r.out;
+}
+
 struct BadInput {
   std::string args, message;
 };
@@ -136,6 +170,15 @@ TEST(PlanCommandTest, BadInputIsExitTwoWithOneLineNamingTheField) {
        "trajsim plan: --dt: required with --samples\n"},
       {"--profile quintic --q0 0 --qf 1 --duration 1 --samples /tmp/x.csv --dt 1e-8",
        "trajsim plan: --dt = 1e-08: would write 100000001 samples (the limit is 1e7)\n"},
+      {"--profile trapezoidal --q0 0 --qf 1 --vmax 1 --amax 2 --shaper zq:1",
+       "trajsim plan: --shaper = 'zq:1': 'zq' is not a shaper (zv, zvd, zvdd, mzv, ei, 2hump_ei)\n"},
+      {"--profile trapezoidal --q0 0 --qf 1 --vmax 1 --amax 2 --shaper zv",
+       "trajsim plan: --shaper = 'zv': expected TYPE:FREQUENCY_HZ[:DAMPING_RATIO], e.g. zvd:9.8:0.04\n"},
+      {"--profile trapezoidal --q0 0 --qf 1 --vmax 1 --amax 2 --shaper zv:5:1",
+       "trajsim plan: --shaper = 'zv:5:1': damping_ratio = 1: must be in [0, 1) (a vibrating mode)\n"},
+      {"--profile trapezoidal --q0 0 --qf 1 --v0 0.5 --vmax 1 --amax 2 --shaper zv:5",
+       "trajsim plan: --shaper: axis 0: shaping needs a move that starts and ends at rest (start velocity 0.5, "
+       "end velocity 0)\n"},
   };
   for (const auto& c : cases) {
     auto r = run_command(plan(c.args));
