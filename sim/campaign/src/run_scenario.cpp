@@ -479,6 +479,11 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
   auto traj = path_plan ? Result<planners::JointTrajectory>(path_plan->trajectory)
                         : plan_scenario(s, *robot, profile, modes);
   if (!traj) return traj.error();
+  // the shaper the plan used, for summary.json (the plan succeeded: so does this)
+  std::optional<planners::Shaper> shaper;
+  if (auto name = parse_profile_name(profile)) {
+    if (auto sh = scenario_shaper(s, *name, modes)) shaper = std::move(sh).value();
+  }
   if (changed_plant) {
     // a lighter payload raises the compliant plant's modes: the timestep must suit both
     RestPose changed_rest(*changed_plant);
@@ -567,6 +572,14 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
   }
   if (deviation) report.summary.path = deviation->finish();
   if (path_plan) report.summary.planner = path_plan->report;
+  if (shaper) {
+    ShaperSummary& x = report.summary.shaper.emplace();
+    for (const auto& i : shaper->impulses) {
+      x.amplitude.push_back(i.amplitude);
+      x.time.push_back(i.time);
+    }
+    x.duration = shaper->duration();
+  }
   if (jerk) report.summary.measured_jerk = jerk->finish();
   if (s.disturbances.present) {
     report.summary.disturbances = describe_disturbances(s, *robot, disturbances, outcome);

@@ -278,6 +278,15 @@ Result<Summary> read_summary(const J& j) {
     m.reference_rms_deviation = r.number(pa, "path", "reference_rms_deviation");
     s.path = m;
   }
+  if (j.is_object() && j.contains("shaper")) {
+    const J& sh = r.group(j, "shaper");
+    ShaperSummary x;
+    x.amplitude = r.numbers(sh, "shaper", "amplitude");
+    x.time = r.numbers(sh, "shaper", "time");
+    x.duration = r.number(sh, "shaper", "duration");
+    r.same_length(x.time, "shaper.time", x.amplitude, "shaper.amplitude");
+    s.shaper = std::move(x);
+  }
   if (j.is_object() && j.contains("planner")) {
     const J& pl = r.group(j, "planner");
     PlannerSummary p;
@@ -588,6 +597,12 @@ ordered_json to_json(const Summary& s) {
     op["spline_solves"] = p.optimizer.spline_solves;
     op["solve_time"] = number(p.optimizer.solve_time);
     op["status"] = p.optimizer.status;
+  }
+  if (s.shaper) {
+    ordered_json& sh = j["shaper"];
+    sh["amplitude"] = numbers(s.shaper->amplitude);
+    sh["time"] = numbers(s.shaper->time);
+    sh["duration"] = number(s.shaper->duration);
   }
   if (s.measured_jerk) {
     ordered_json& mj = j["measured_jerk"];

@@ -313,3 +313,65 @@ TEST(RunScenarioTest, OmegaProfilesShareTheOptimumsTimes) {
 
 }  // namespace
 }  // namespace trajsim::sim
+
+namespace trajsim::sim {
+namespace {
+
+TEST(RunScenarioTest, ShaperOnTheDominantModeStopsItsRinging) {
+  // the strain-wave SCARA under its servo rings at its one tool mode (12.71 Hz, zeta 0.070 at
+  // the goal); `trapezoidal+zvd` designs ZVD on that mode as summary.json reports it. The
+  // shaper's length is one damped period 1 / (f_n sqrt(1 - zeta^2)) = 1 / f_d of the mode; the
+  // move is that much longer; the ring-down's envelope at the end of the move shrinks from the
+  // trapezoid's (measured 1.039 mm) to below 5% of it (measured 0.0083 mm, 0.8%: the mode
+  // moves between start and goal, so the design at the goal is not exact all the way)
+  auto s = load_scenario(source_dir() + "/scenarios/regression/compliant/scara_strainwave_servo_p2p.yaml").value();
+  s.hold = 1.0;
+  auto plain = run_scenario(s, "trapezoidal", temp_dir("shaper_plain"));
+  ASSERT_TRUE(plain) << plain.error().message;
+  auto shaped = run_scenario(s, "trapezoidal+zvd", temp_dir("shaper_zvd"));
+  ASSERT_TRUE(shaped) << shaped.error().message;
+  ASSERT_TRUE(shaped->summary.model && shaped->summary.model->closed_loop);
+  const auto& cl = *shaped->summary.model->closed_loop;
+  ASSERT_TRUE(cl.dominant_frequency);
+  ASSERT_TRUE(shaped->summary.shaper);
+  EXPECT_NEAR(shaped->summary.shaper->duration, 1 / *cl.dominant_frequency, 1e-9);
+  EXPECT_EQ(shaped->summary.shaper->amplitude.size(), 3u);
+  EXPECT_NEAR(shaped->summary.duration, plain->summary.duration + shaped->summary.shaper->duration, 1e-12);
+  EXPECT_FALSE(plain->summary.shaper);
+  ASSERT_TRUE(plain->summary.vibration && shaped->summary.vibration);
+  RecordProperty("ring_plain_mm", std::to_string(plain->summary.vibration->amplitude * 1e3));
+  RecordProperty("ring_zvd_mm", std::to_string(shaped->summary.vibration->amplitude * 1e3));
+  EXPECT_GT(plain->summary.vibration->amplitude, 5e-4);
+  EXPECT_LT(shaped->summary.vibration->amplitude, 0.05 * plain->summary.vibration->amplitude);
+  EXPECT_EQ(shaped->summary.profile, "trapezoidal+zvd");
+}
+
+TEST(RunScenarioTest, ShaperErrorsNameTheKey) {
+  // a mode needs a compliant model; a mode number the model has; a known shaper after the +
+  Scenario s = ur5_short();
+  auto r = run_scenario(s, "trapezoidal+zv", temp_dir("shaper_rigid"));
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find(
+                "profile.shaper: the dominant mode: the model has no closed-loop modes (a rigid robot): give "
+                "frequency_hz"),
+            std::string::npos)
+      << r.error().message;
+  s.profile.shaper = {ShaperSpec{planners::ShaperType::zv, 3.0, 0.0, std::nullopt}};
+  r = run_scenario(s, "trapezoidal", temp_dir("shaper_rigid_freq"));  // a frequency is fine
+  ASSERT_TRUE(r) << r.error().message;
+  ASSERT_TRUE(r->summary.shaper);
+  EXPECT_NEAR(r->summary.shaper->duration, 1 / 6.0, 1e-15);
+  auto c = load_scenario(source_dir() + "/scenarios/regression/compliant/scara_strainwave_servo_p2p.yaml").value();
+  c.profile.shaper = {ShaperSpec{planners::ShaperType::zv, std::nullopt, 0.0, 99}};
+  r = run_scenario(c, "trapezoidal", temp_dir("shaper_mode"));
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("profile.shaper.mode: 99: the model has"), std::string::npos) << r.error().message;
+  const std::string out = temp_dir("shaper_name");
+  r = run_scenario(c, "trapezoidal+zz", out);
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("'zz' after the + is not a shaper"), std::string::npos) << r.error().message;
+  EXPECT_FALSE(fs::exists(out));  // nothing written
+}
+
+}  // namespace
+}  // namespace trajsim::sim

@@ -280,6 +280,23 @@ TEST(SummaryJson, DisturbancesAreOptionalAndRoundTrip) {
   EXPECT_EQ(parse_error(bad), "disturbances.sensor_noise.seed: expected a whole number >= 0, got number");
 }
 
+TEST(SummaryJson, ShaperIsOptionalAndRoundTrips) {
+  Summary s = sample_summary();
+  EXPECT_FALSE(to_json(s).contains("shaper"));
+  s.shaper = ShaperSummary{{0.25, 0.5, 0.25}, {0.0, 0.0510204, 0.1020408}, 0.1020408};
+  const ordered_json j = to_json(s);
+  EXPECT_EQ(keys(j["shaper"]), (std::vector<std::string>{"amplitude", "time", "duration"}));
+  auto back = parse_summary(summary_text(s));
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(*back, s);
+  json bad = as_json(s);
+  bad["shaper"]["time"] = {0, 1};
+  EXPECT_EQ(parse_error(bad), "shaper.time: 2 entries, expected 3 (as shaper.amplitude)");
+  bad = as_json(s);
+  bad["shaper"].erase("duration");
+  EXPECT_EQ(parse_error(bad), "shaper.duration: missing");
+}
+
 TEST(SummaryJson, NonFiniteNumbersAreWrittenAsNullAndReadAsNaN) {
   Summary s = sample_summary();
   s.tracking.tool_rms = kNaN;

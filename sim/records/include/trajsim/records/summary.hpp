@@ -103,6 +103,15 @@ inline constexpr int kManipulabilitySamples = 2000;
 
 /// "planner": the reference of a path scenario, from the planned profiles (exact,
 /// not sampled).
+/// shaper: the impulses A_i at t_i the reference is sum_i A_i q(t - t_i) of, and t_last.
+struct ShaperSummary {
+  std::vector<double> amplitude;  //!< A_i, summing to 1
+  std::vector<double> time;       //!< t_i [s], from 0
+  double duration = 0;            //!< t_last [s]: how much longer the shaped move is
+
+  bool operator==(const ShaperSummary&) const = default;
+};
+
 struct PlannerSummary {
   std::vector<double> times;  //!< via point times [s], from 0
   double execution_time = 0;  //!< the move duration [s]
@@ -185,6 +194,9 @@ struct Summary {
   std::optional<PathMetrics> path;
   /// "planner": the via-point plan; path scenarios only.
   std::optional<PlannerSummary> planner;
+  /// "shaper": the input shaper the reference was convolved with (planners/shaper.hpp); shaped
+  /// runs only.
+  std::optional<ShaperSummary> shaper;
   /// "measured_jerk": the simulated joints' jerk over the move; path scenarios only.
   std::optional<MeasuredJerk> measured_jerk;
   /// "disturbances": scenarios with a `disturbances:` block only.
