@@ -208,7 +208,7 @@ std::vector<CheckResult> evaluate_checks(const Scenario& s, const Comparison& c)
       }
     } else {
       res.name = chk.compare + ": " + chk.lower + " < " + chk.than;
-      if (chk.by) res.name += " by >= " + format_number(*chk.by * 100) + "%";
+      if (chk.by) res.name += " by >= " + format_value("%.4g", *chk.by * 100) + "%";
       auto a = value(chk.lower, chk.compare), b = value(chk.than, chk.compare);
       if (!a || !b) {
         res.message = where + ": " + (!a ? a.error().message : b.error().message);
