@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "trajsim/planners/result.hpp"
+#include "trajsim/planners/shaper.hpp"
 
 namespace trajsim::cli {
 
@@ -18,6 +19,10 @@ Result<std::vector<double>> parse_list(const std::string& flag, const std::strin
 
 /// Parses "a,b;c,d" (rows separated by ';') into rows of numbers.
 Result<std::vector<std::vector<double>>> parse_rows(const std::string& flag, const std::string& text);
+
+/// Parses --shaper TYPE:FREQUENCY_HZ[:DAMPING_RATIO] (zvd:9.8:0.04) and designs it; the
+/// error quotes the flag's text.
+Result<planners::Shaper> parse_shaper(const std::string& text);
 
 /// Prints "trajsim <command>: <message>" on stderr and returns kExitBadInput.
 int fail(const std::string& command, const Error& e);

@@ -14,6 +14,7 @@
 #include "trajsim/planners/planner.hpp"
 #include "trajsim/render/advantage_map.hpp"
 #include "trajsim/campaign/residual.hpp"
+#include "trajsim/planners/shaper.hpp"
 
 namespace trajsim::cli {
 namespace {
@@ -65,6 +66,7 @@ struct ResidualOptions {
   std::optional<double> vmax, amax, jmax, duration;
   int steps = 40;
   std::string csv;
+  std::vector<std::string> shapers;  // --shaper TYPE:F[:ZETA], convolved
 };
 
 int run_residual(const ResidualOptions& o) {
@@ -82,21 +84,47 @@ int run_residual(const ResidualOptions& o) {
   if (!(o.fmin > 0 && o.fmax > o.fmin && o.steps >= 1 && o.zeta >= 0 && o.zeta < 1)) {
     return fail("residual", Error{"--fmin > 0, --fmax > --fmin, --steps >= 1 and 0 <= --zeta < 1 are required"});
   }
+  // shaped: the curve is the shaped move's, beside it the percentage of the unshaped residual
+  // (the shaper's sensitivity curve, V(f) = R_shaped / R_unshaped)
+  std::string label = o.profile;
+  std::optional<planners::Shaper> shaper;
+  for (const auto& text : o.shapers) {
+    auto d = parse_shaper(text);
+    if (!d) return fail("residual", d.error());
+    shaper = shaper ? planners::convolve(*shaper, *d) : std::move(d).value();
+    label += "+" + text.substr(0, text.find(':'));
+  }
+  std::optional<planners::Profile> shaped;
+  if (shaper) {
+    auto q = planners::shape(*p, *shaper);
+    if (!q) return fail("residual", Error{"--shaper: " + q.error().message});
+    shaped = std::move(q).value();
+  }
+  const planners::Profile& move = shaped ? *shaped : *p;
   // the reference amplitude: the trapezoid-envelope 4 a_peak / w^2 is profile-specific; report R
   // and R w^2 / (a_peak) (the dimensionless residual per unit peak acceleration)
-  const double apeak = p->peaks().acceleration;
+  const double apeak = move.peaks().acceleration;
   std::ostringstream os;
-  os << "f_hz,f_times_T,residual,residual_w2_over_apeak\n";
-  std::printf("%s %g -> %g: T = %.6g s, peak |a| %.6g, zeta %g\n%10s %10s %14s %14s\n", o.profile.c_str(), o.q0, o.qf,
-              p->duration(), apeak, o.zeta, "f [Hz]", "f T", "R", "R w^2 / a_pk");
+  os << "f_hz,f_times_T,residual,residual_w2_over_apeak" << (shaper ? ",percent_of_unshaped" : "") << "\n";
+  std::printf("%s %g -> %g: T = %.6g s, peak |a| %.6g, zeta %g\n%10s %10s %14s %14s%s\n", label.c_str(), o.q0, o.qf,
+              move.duration(), apeak, o.zeta, "f [Hz]", "f T", "R", "R w^2 / a_pk", shaper ? "  % of unshaped" : "");
   for (int k = 0; k <= o.steps; ++k) {
     const double f = o.fmin + (o.fmax - o.fmin) * k / o.steps, w = 2 * M_PI * f;
-    const double res = sim::residual_amplitude(*p, f, o.zeta);
-    char line[160];
-    std::snprintf(line, sizeof line, "%.9g,%.9g,%.9g,%.9g\n", f, f * p->duration(), res,
-                  apeak > 0 ? res * w * w / apeak : 0.0);
+    const double res = sim::residual_amplitude(move, f, o.zeta);
+    const double scaled = apeak > 0 ? res * w * w / apeak : 0.0;
+    char line[200];
+    std::snprintf(line, sizeof line, "%.9g,%.9g,%.9g,%.9g", f, f * move.duration(), res, scaled);
     os << line;
-    std::printf("%10.4f %10.4f %14.6e %14.6f\n", f, f * p->duration(), res, apeak > 0 ? res * w * w / apeak : 0.0);
+    std::printf("%10.4f %10.4f %14.6e %14.6f", f, f * move.duration(), res, scaled);
+    if (shaper) {
+      // the shaper's own V(f); the transforms' ratio, which equals it, is 0/0 at the profile's zeros
+      const double v = 100 * planners::shaper_residual(*shaper, f, o.zeta);
+      std::snprintf(line, sizeof line, ",%.9g", v);
+      os << line;
+      std::printf(" %15.4f", v);
+    }
+    os << "\n";
+    std::printf("\n");
   }
   if (!o.csv.empty()) {
     if (auto e = sim::write_file_atomic(o.csv, os.str())) return fail("residual", *e);
@@ -136,6 +164,9 @@ std::function<int()> add_residual_command(CLI::App& app) {
   cmd->add_option("--fmax", o->fmax, "highest frequency [Hz]");
   cmd->add_option("--steps", o->steps, "frequency steps");
   cmd->add_option("--csv", o->csv, "write the curve as CSV");
+  cmd->add_option("--shaper", o->shapers,
+                  "TYPE:FREQUENCY_HZ[:DAMPING_RATIO]: the shaped move's curve, and the shaper's residual in % of "
+                  "the unshaped one (repeatable: convolved)");
   return [o] { return run_residual(*o); };
 }
 

@@ -45,41 +45,6 @@ struct PlanOptions {
   std::vector<std::string> shapers;  // --shaper TYPE:FREQ_HZ[:ZETA], convolved in order
 };
 
-// --shaper TYPE:FREQ_HZ[:ZETA]
-Result<planners::Shaper> parse_shaper(const std::string& text) {
-  const std::string flag = "--shaper = '" + text + "'";
-  std::vector<std::string> parts;
-  std::size_t at = 0;
-  while (true) {
-    const auto colon = text.find(':', at);
-    parts.push_back(text.substr(at, colon == std::string::npos ? std::string::npos : colon - at));
-    if (colon == std::string::npos) break;
-    at = colon + 1;
-  }
-  if (parts.size() < 2 || parts.size() > 3) {
-    return Error{flag + ": expected TYPE:FREQUENCY_HZ[:DAMPING_RATIO], e.g. zvd:9.8:0.04"};
-  }
-  const auto type = planners::shaper_from_name(parts[0]);
-  if (!type) return Error{flag + ": '" + parts[0] + "' is not a shaper (" + planners::shaper_names(", ") + ")"};
-  auto number = [&](const std::string& field, const std::string& value) -> Result<double> {
-    auto v = parse_list(field, value);
-    if (!v) return Error{flag + ": " + v.error().message};
-    if (v->size() != 1) return Error{flag + ": " + field + ": one number"};
-    return (*v)[0];
-  };
-  auto f = number("frequency_hz", parts[1]);
-  if (!f) return f.error();
-  double zeta = 0;
-  if (parts.size() == 3) {
-    auto z = number("damping_ratio", parts[2]);
-    if (!z) return z.error();
-    zeta = *z;
-  }
-  auto d = planners::design_shaper(*type, *f, zeta);
-  if (!d) return Error{flag + ": " + d.error().message};
-  return d;
-}
-
 // the largest step of the acceleration between phases and at the ends (a jerk impulse: the
 // trapezoid's and LSPB's, and what a shaper leaves of them); 0 for a profile continuous in a
 // (up to rounding: 1e-9 of the peak acceleration)

@@ -55,6 +55,49 @@ TEST(MapCommandTest, ResidualCsvIsTheTrapezoidsClosedForm) {
   std::remove(csv.c_str());
 }
 
+// the CSV's rows of numbers
+std::vector<std::vector<double>> csv_rows(const std::string& path, std::string& header) {
+  std::ifstream in(path);
+  std::getline(in, header);
+  std::vector<std::vector<double>> rows;
+  for (std::string row; std::getline(in, row);) {
+    std::stringstream ss(row);
+    std::vector<double> v;
+    for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));
+    rows.push_back(v);
+  }
+  return rows;
+}
+
+TEST(MapCommandTest, ResidualWithAShaperIsTheShapersSensitivityCurve) {
+  // the same trapezoid shaped by an undamped ZVD at 0.75 Hz (impulses 1/4, 1/2, 1/4 at 0,
+  // 2/3, 4/3 s): V(f) = cos^2(pi f / (2 f_d)), so 0 at 0.75 Hz and 1/2 at 0.375 and 1.125 Hz;
+  // the shaped move's R there is V times the unshaped one's (the transform of a convolution)
+  const std::string base =
+      "residual --profile trapezoidal --q0 0 --qf 1 --vmax 1 --amax 2 --fmin 0.375 --fmax 1.125 "
+      "--steps 2 --csv ";
+  const std::string plain_csv = ::testing::TempDir() + "residual_plain.csv",
+                    shaped_csv = ::testing::TempDir() + "residual_shaped.csv";
+  auto r = run_command(trajsim(base + plain_csv));
+  ASSERT_EQ(r.status, 0) << r.err;
+  r = run_command(trajsim(base + shaped_csv + " --shaper zvd:0.75"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("trapezoidal+zvd 0 -> 1: T = 2.83333"), std::string::npos) << r.out;  // 1.5 + 4/3 s
+  std::string h_plain, h_shaped;
+  const auto plain = csv_rows(plain_csv, h_plain), shaped = csv_rows(shaped_csv, h_shaped);
+  EXPECT_EQ(h_shaped, "f_hz,f_times_T,residual,residual_w2_over_apeak,percent_of_unshaped");
+  ASSERT_EQ(shaped.size(), 3u);
+  const double v[3] = {50, 0, 50};
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(shaped[k][4], v[k], 1e-6) << k;
+    EXPECT_NEAR(shaped[k][2], plain[k][2] * v[k] / 100, 1e-8) << k;
+  }
+  r = run_command(trajsim(base + shaped_csv + " --shaper zvd"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err,
+            "trajsim residual: --shaper = 'zvd': expected TYPE:FREQUENCY_HZ[:DAMPING_RATIO], e.g. zvd:9.8:0.04\n");
+}
+
 TEST(MapCommandTest, BadInputIsExitTwoWithOneLine) {
   auto r = run_command(trajsim("map /nonexistent-sweep-dir --x a --y b"));
   EXPECT_EQ(r.status, 2);
