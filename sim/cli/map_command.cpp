@@ -25,6 +25,29 @@ struct MapOptions {
   std::string dir, x, y, profiles = "scurve,trapezoidal", out, band = "0.4,0.6", title;
 };
 
+// one axis: every profile's settling and cycle time against x
+int run_lines(const MapOptions& o, const std::string& csv, std::chrono::steady_clock::time_point t0) {
+  auto l = sim::profile_lines(csv, o.x);
+  if (!l) return fail("map", l.error());
+  const std::string out = o.out.empty() ? o.dir : o.out;
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (auto e = sim::write_file_atomic((fs::path(out) / "lines.csv").string(), sim::profile_lines_csv(*l)))
+    return fail("map", *e);
+  const std::string md = sim::profile_lines_markdown(*l);
+  if (auto e = sim::write_file_atomic((fs::path(out) / "lines.md").string(), md)) return fail("map", *e);
+  auto plots = sim::write_profile_line_plots(*l, out, o.title.empty() ? fs::path(o.dir).filename().string() : o.title);
+  if (!plots) {
+    std::fprintf(stderr, "trajsim map: %s\n", plots.error().message.c_str());
+    return 1;
+  }
+  std::fputs(md.c_str(), stdout);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("\nwrote %s/lines.{csv,md}, %s, %s (%.2f s)\n", out.c_str(), (*plots)[0].c_str(), (*plots)[1].c_str(),
+              wall);
+  return 0;
+}
+
 int run_map(const MapOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   std::ifstream in(fs::path(o.dir) / "sweep.csv");
@@ -38,6 +61,7 @@ int run_map(const MapOptions& o) {
   if (!band) return fail("map", band.error());
   if (band->size() != 2 || !((*band)[0] < (*band)[1]))
     return fail("map", Error{"--band: two fractions lo,hi with lo < hi"});
+  if (o.y.empty()) return run_lines(o, text.str(), t0);
   auto m = sim::advantage_map(text.str(), o.x, o.y, a, b);
   if (!m) return fail("map", m.error());
   const std::string out = o.out.empty() ? o.dir : o.out;
@@ -137,10 +161,13 @@ int run_residual(const ResidualOptions& o) {
 std::function<int()> add_map_command(CLI::App& app) {
   auto o = std::make_shared<MapOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "map", "Heatmaps of one profile's settling and cycle advantage over another, from a sweep");
+      "map",
+      "Heatmaps of one profile's settling and cycle advantage over another, or (one axis) every profile's times, from a sweep");
   cmd->add_option("sweep_dir", o->dir, "a finished sweep's output directory (holds sweep.csv)")->required();
   cmd->add_option("--x", o->x, "swept key on the x axis (a sweep.csv column)")->required();
-  cmd->add_option("--y", o->y, "swept key on the y axis")->required();
+  cmd->add_option("--y", o->y,
+                  "swept key on the y axis; without it, every profile's settling and cycle time against --x "
+                  "(lines.{csv,md}, settling_time.png, cycle_time.png)");
   cmd->add_option("--profiles", o->profiles, "a,b: the advantage of a over b (default scurve,trapezoidal)");
   cmd->add_option("--band", o->band, "lo,hi: the settling-advantage band to mark (default 0.4,0.6)");
   cmd->add_option("--title", o->title, "plot title (default: the directory name)");

@@ -313,4 +313,160 @@ Result<std::vector<std::string>> write_advantage_plots(const AdvantageMap& m, co
   return paths;
 }
 
+Result<ProfileLines> profile_lines(const std::string& sweep_csv, const std::string& x_key) {
+  std::istringstream in(sweep_csv);
+  std::string line;
+  if (!std::getline(in, line)) return Error{"sweep.csv: empty"};
+  const auto header = csv_record(line);
+  auto column = [&](const std::string& name) -> Result<std::size_t> {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) return Error{"sweep.csv: no column '" + name + "'"};
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  auto cx = column(x_key), cp = column("profile"), cs = column("settling_time"), cc = column("cycle_time");
+  for (const auto* c : {&cx, &cp, &cs, &cc}) {
+    if (!*c) return c->error();
+  }
+  struct Point {
+    std::optional<double> settle, cycle;
+  };
+  std::map<std::string, std::map<double, Point>> by_profile;
+  ProfileLines l;
+  l.x_key = x_key;
+  int line_no = 1;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty()) continue;
+    const auto f = csv_record(line);
+    if (f.size() != header.size())
+      return Error{"sweep.csv:" + std::to_string(line_no) + ": field count differs from the header"};
+    const auto x = first_number(f[*cx]);
+    if (!x) return Error{"sweep.csv:" + std::to_string(line_no) + ": no number in '" + f[*cx] + "'"};
+    const std::string& profile = f[*cp];
+    if (!by_profile.count(profile)) l.profiles.push_back(profile);
+    auto& points = by_profile[profile];
+    if (points.count(*x)) {
+      return Error{"sweep.csv:" + std::to_string(line_no) + ": a second run of " + profile + " at " + x_key + " = " +
+                   f[*cx] + ": the sweep varies another key (map it with --y)"};
+    }
+    points[*x] = Point{number_or_null(f[*cs]), number_or_null(f[*cc])};
+    l.xs.push_back(*x);
+  }
+  if (l.profiles.empty()) return Error{"sweep.csv: no runs"};
+  std::sort(l.xs.begin(), l.xs.end());
+  l.xs.erase(std::unique(l.xs.begin(), l.xs.end()), l.xs.end());
+  for (const auto& p : l.profiles) {
+    std::vector<std::optional<double>> settle, cycle;
+    for (double x : l.xs) {
+      const auto& points = by_profile[p];
+      const auto it = points.find(x);
+      settle.push_back(it == points.end() ? std::nullopt : it->second.settle);
+      cycle.push_back(it == points.end() ? std::nullopt : it->second.cycle);
+    }
+    l.settle.push_back(std::move(settle));
+    l.cycle.push_back(std::move(cycle));
+  }
+  return l;
+}
+
+std::string profile_lines_csv(const ProfileLines& l) {
+  std::ostringstream os;
+  os << l.x_key;
+  for (const auto& p : l.profiles) os << ",settle_" << p << ",cycle_" << p;
+  os << '\n';
+  for (std::size_t i = 0; i < l.xs.size(); ++i) {
+    os << num(l.xs[i]);
+    for (std::size_t k = 0; k < l.profiles.size(); ++k) os << ',' << num(l.settle[k][i]) << ',' << num(l.cycle[k][i]);
+    os << '\n';
+  }
+  return os.str();
+}
+
+std::string profile_lines_markdown(const ProfileLines& l) {
+  std::ostringstream os;
+  auto table = [&](const char* what, const std::vector<std::vector<std::optional<double>>>& v, bool bold_min) {
+    os << "\n" << what << " [s] against " << l.x_key << " (– : not settled)\n\n| " << l.x_key << " |";
+    for (const auto& p : l.profiles) os << ' ' << p << " |";
+    os << "\n|---:|";
+    for (std::size_t k = 0; k < l.profiles.size(); ++k) os << "---:|";
+    os << '\n';
+    for (std::size_t i = 0; i < l.xs.size(); ++i) {
+      std::optional<double> best;
+      for (const auto& row : v) {
+        if (row[i] && (!best || *row[i] < *best)) best = row[i];
+      }
+      os << "| " << num(l.xs[i]) << " |";
+      for (const auto& row : v) {
+        char buf[32];
+        if (row[i]) std::snprintf(buf, sizeof buf, "%.4f", *row[i]);
+        const bool bold = bold_min && row[i] && *row[i] == *best;
+        os << ' ' << (row[i] ? (bold ? "**" + std::string(buf) + "**" : std::string(buf)) : std::string("–")) << " |";
+      }
+      os << '\n';
+    }
+  };
+  os << "# " << l.profiles.size() << " profiles against " << l.x_key << "\n";
+  table("Settling time", l.settle, false);
+  table("Cycle time (move + settling; the shortest in bold)", l.cycle, true);
+  return os.str();
+}
+
+Result<std::vector<std::string>> write_profile_line_plots(const ProfileLines& l, const std::string& dir,
+                                                          const std::string& title) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) return Error{dir + ": cannot create (" + ec.message() + ")"};
+  std::vector<AtomicPath> outputs;
+  outputs.reserve(2);
+  outputs.emplace_back((fs::path(dir) / "settling_time.png").string());
+  outputs.emplace_back((fs::path(dir) / "cycle_time.png").string());
+  auto quote = [](const std::string& s) {
+    std::string q = "\"";
+    for (char c : s) q += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+    return q + "\"";
+  };
+  // one datablock per profile: x value (NaN where not settled: a gap in the line)
+  std::ostringstream script;
+  for (std::size_t k = 0; k < l.profiles.size(); ++k) {
+    for (const auto* v : {&l.settle, &l.cycle}) {
+      script << (v == &l.settle ? "$s" : "$c") << k << " << EOD\n";
+      for (std::size_t i = 0; i < l.xs.size(); ++i) script << num(l.xs[i]) << ' ' << gp_num((*v)[k][i]) << '\n';
+      script << "EOD\n";
+    }
+  }
+  script << "set terminal pngcairo noenhanced size 1100,700 font 'Sans,11'\n"
+         << "set xlabel " << quote(l.x_key) << "\nset grid\nset key outside right top\nset yrange [0:*]\n"
+         << "set xrange [" << num(l.xs.front()) << ':' << num(l.xs.back()) << "]\n";
+  auto plot = [&](const char* prefix) {
+    std::ostringstream p;
+    p << "plot ";
+    for (std::size_t k = 0; k < l.profiles.size(); ++k) {
+      p << (k > 0 ? ", " : "") << '$' << prefix << k << " using 1:2 with linespoints lw 2 pt 7 title "
+        << quote(l.profiles[k]);
+    }
+    p << '\n';
+    return p.str();
+  };
+  script << "set output " << quote(outputs[0].temp_path()) << "\nset ylabel 'settling time [s]'\nset title "
+         << quote(title + "   settling after the move (gaps: not settled)") << '\n'
+         << plot("s");
+  script << "set output " << quote(outputs[1].temp_path()) << "\nset ylabel 'cycle time [s]'\nset title "
+         << quote(title + "   cycle = move + settling") << '\n'
+         << plot("c");
+  auto gp = detail::Subprocess::start({"gnuplot"});
+  if (!gp) return gp.error();
+  if (auto e = (*gp)->write(script.str())) {
+    auto why = (*gp)->finish();
+    return why ? *why : *e;
+  }
+  if (auto e = (*gp)->finish()) return *e;
+  std::vector<std::string> paths;
+  for (auto& out : outputs) {
+    if (!fs::exists(out.temp_path())) return Error{out.final_path() + ": gnuplot wrote no image"};
+    if (auto e = out.commit()) return *e;
+    paths.push_back(out.final_path());
+  }
+  return paths;
+}
+
 }  // namespace trajsim::sim

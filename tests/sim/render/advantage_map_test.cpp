@@ -108,3 +108,48 @@ TEST(AdvantageMapTest, EveryCellIsDrawnTheSameSizeAndAnUnsettledOneGrey) {
 
 }  // namespace
 }  // namespace trajsim::sim
+
+namespace trajsim::sim {
+namespace {
+
+// three profiles over one key; scurve never settles at x = 2
+constexpr const char* kLinesTable =
+    "run,payload.mass,profile,ok,move_time,settling_time,cycle_time,error\n"
+    "r0000,1,trapezoidal,true,0.8,0.4,1.2,\n"
+    "r0001,2,trapezoidal,true,0.8,0.3,1.1,\n"
+    "r0002,1,trapezoidal+zv,true,0.85,0,0.85,\n"
+    "r0003,2,trapezoidal+zv,true,0.85,0.1,0.95,\n"
+    "r0004,1,scurve,true,0.9,0.05,0.95,\n"
+    "r0005,2,scurve,true,0.9,,,\n";
+
+TEST(AdvantageMapTest, ProfileLinesTabulateEveryProfileAgainstOneKey) {
+  auto l = profile_lines(kLinesTable, "payload.mass");
+  ASSERT_TRUE(l) << l.error().message;
+  EXPECT_EQ(l->xs, (std::vector<double>{1, 2}));
+  EXPECT_EQ(l->profiles, (std::vector<std::string>{"trapezoidal", "trapezoidal+zv", "scurve"}));
+  EXPECT_EQ(l->settle[1][1], 0.1);
+  EXPECT_EQ(l->cycle[0][0], 1.2);
+  EXPECT_FALSE(l->settle[2][1]);
+  EXPECT_EQ(profile_lines_csv(*l),
+            "payload.mass,settle_trapezoidal,cycle_trapezoidal,settle_trapezoidal+zv,cycle_trapezoidal+zv,settle_"
+            "scurve,cycle_scurve\n1,0.4,1.2,0,0.85,0.05,0.95\n2,0.3,1.1,0.1,0.95,,\n");
+  const std::string md = profile_lines_markdown(*l);
+  EXPECT_NE(md.find("| 1 | 1.2000 | **0.8500** | 0.9500 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 2 | 0.3000 | 0.1000 | – |"), std::string::npos) << md;
+  // a second run at one x: another key varies
+  auto twice = profile_lines(std::string(kLinesTable) + "r0006,1,scurve,true,0.9,0.05,0.95,\n", "payload.mass");
+  ASSERT_FALSE(twice);
+  EXPECT_EQ(twice.error().message,
+            "sweep.csv:8: a second run of scurve at payload.mass = 1: the sweep varies another key (map it with --y)");
+  if (!testing::have("gnuplot")) GTEST_SKIP() << "needs gnuplot";
+  const std::string dir = ::testing::TempDir() + "profile_lines_plots";
+  fs::remove_all(dir);
+  auto paths = write_profile_line_plots(*l, dir, "hand-made");
+  ASSERT_TRUE(paths) << paths.error().message;
+  EXPECT_EQ(*paths, (std::vector<std::string>{dir + "/settling_time.png", dir + "/cycle_time.png"}));
+  for (const auto& p : *paths) EXPECT_GT(fs::file_size(p), 1000u) << p;
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 2);
+}
+
+}  // namespace
+}  // namespace trajsim::sim

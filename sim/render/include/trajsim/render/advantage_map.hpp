@@ -52,4 +52,30 @@ std::string advantage_map_markdown(const AdvantageMap& m, double lo, double hi);
 Result<std::vector<std::string>> write_advantage_plots(const AdvantageMap& m, const std::string& dir,
                                                        const std::string& title, double lo, double hi);
 
+/// One swept key against every profile of a sweep: each profile's settling and cycle time at
+/// each value of x (e.g. the payload mass), for a sweep whose only other axis is `profile`.
+struct ProfileLines {
+  std::string x_key;
+  std::vector<double> xs;             //!< ascending, distinct
+  std::vector<std::string> profiles;  //!< in the order sweep.csv first lists them
+  /// [profile][x] [s]; null: not settled within the hold window, or no run
+  std::vector<std::vector<std::optional<double>>> settle, cycle;
+};
+
+/// The lines of x_key from sweep.csv. Errors: a missing column, a value that is no number, a
+/// profile run twice at one x (the sweep varies another key: map it with two axes).
+Result<ProfileLines> profile_lines(const std::string& sweep_csv, const std::string& x_key);
+
+/// lines.csv: x, then settle_<profile> and cycle_<profile> per profile.
+std::string profile_lines_csv(const ProfileLines& l);
+
+/// lines.md: the settling and the cycle time per x and profile (– where not settled), each
+/// row's shortest cycle in bold.
+std::string profile_lines_markdown(const ProfileLines& l);
+
+/// settling_time.png and cycle_time.png in dir: a line per profile against x (gaps where not
+/// settled); returns their paths. Errors: gnuplot missing or failing.
+Result<std::vector<std::string>> write_profile_line_plots(const ProfileLines& l, const std::string& dir,
+                                                          const std::string& title);
+
 }  // namespace trajsim::sim
