@@ -4,8 +4,7 @@
 # 0.0507: summary.json model.closed_loop_modes.dominant), and the S-curve tuned to it (jerk
 # time t_j = amax / jmax one natural period: jmax = 6 x 10.1564 = 60.94 rad/s^3; the regression
 # file's 60 is within 1.5% of it), while the real payload runs 0 .. 2 kg (the controller still
-# believes 0.5 kg). The band
-# is 20 um (the regression file's 0.1 mm is met by every shaped move at every payload).
+# believes 0.5 kg). The band is 20 um, as in scara_strainwave_payload.yaml.
 #   trajsim sweep scenarios/sweeps/ur5_strainwave_payload.yaml --quiet
 #   trajsim map output/ur5_strainwave_payload --x payload.mass
 # (map with one axis: settling and cycle time against the payload, a line per profile)
