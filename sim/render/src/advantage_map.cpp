@@ -81,6 +81,38 @@ std::string pct(double f) {
   return buf;
 }
 
+// a gnuplot string literal
+std::string quote(const std::string& s) {
+  std::string q = "\"";
+  for (char c : s) q += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+  return q + "\"";
+}
+
+// runs the script, which writes each output's temporary, then puts the images in place
+Result<std::vector<std::string>> run_gnuplot(const std::string& script, std::vector<AtomicPath>& outputs) {
+  auto gp = detail::Subprocess::start({"gnuplot"});
+  if (!gp) return gp.error();
+  if (auto e = (*gp)->write(script)) {
+    auto why = (*gp)->finish();
+    return why ? *why : *e;
+  }
+  if (auto e = (*gp)->finish()) return *e;
+  std::vector<std::string> paths;
+  for (auto& out : outputs) {
+    if (!fs::exists(out.temp_path())) return Error{out.final_path() + ": gnuplot wrote no image"};
+    if (auto e = out.commit()) return *e;
+    paths.push_back(out.final_path());
+  }
+  return paths;
+}
+
+// the column of `name` in a sweep.csv header
+Result<std::size_t> column_of(const std::vector<std::string>& header, const std::string& name) {
+  const auto it = std::find(header.begin(), header.end(), name);
+  if (it == header.end()) return Error{"sweep.csv: no column '" + name + "'"};
+  return static_cast<std::size_t>(it - header.begin());
+}
+
 }  // namespace
 
 std::optional<double> MapCell::settling_advantage() const {
@@ -100,11 +132,7 @@ Result<AdvantageMap> advantage_map(const std::string& sweep_csv, const std::stri
   std::string line;
   if (!std::getline(in, line)) return Error{"sweep.csv: empty"};
   const auto header = csv_record(line);
-  auto column = [&](const std::string& name) -> Result<std::size_t> {
-    const auto it = std::find(header.begin(), header.end(), name);
-    if (it == header.end()) return Error{"sweep.csv: no column '" + name + "'"};
-    return static_cast<std::size_t>(it - header.begin());
-  };
+  auto column = [&](const std::string& name) { return column_of(header, name); };
   auto cx = column(x_key), cy = column(y_key), cp = column("profile"), cs = column("settling_time"),
        cc = column("cycle_time");
   for (const auto* c : {&cx, &cy, &cp, &cs, &cc}) {
@@ -269,11 +297,6 @@ Result<std::vector<std::string>> write_advantage_plots(const AdvantageMap& m, co
   outputs.reserve(2);
   outputs.emplace_back((fs::path(dir) / "settling_advantage.png").string());
   outputs.emplace_back((fs::path(dir) / "cycle_advantage.png").string());
-  auto quote = [](const std::string& s) {
-    std::string q = "\"";
-    for (char c : s) q += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
-    return q + "\"";
-  };
   const std::string l = num(lo), h = num(hi);
   std::ostringstream script;
   // cells with no value (a profile never settled) let the grey background through
@@ -297,20 +320,7 @@ Result<std::vector<std::string>> write_advantage_plots(const AdvantageMap& m, co
          << "set title " << quote(title) << ".\"\\n\"."
          << quote("1 - cycle(" + m.a + ") / cycle(" + m.b + ")   blue: " + m.a + " finishes first") << '\n'
          << plot("cycle");
-  auto gp = detail::Subprocess::start({"gnuplot"});
-  if (!gp) return gp.error();
-  if (auto e = (*gp)->write(script.str())) {
-    auto why = (*gp)->finish();
-    return why ? *why : *e;
-  }
-  if (auto e = (*gp)->finish()) return *e;
-  std::vector<std::string> paths;
-  for (auto& out : outputs) {
-    if (!fs::exists(out.temp_path())) return Error{out.final_path() + ": gnuplot wrote no image"};
-    if (auto e = out.commit()) return *e;
-    paths.push_back(out.final_path());
-  }
-  return paths;
+  return run_gnuplot(script.str(), outputs);
 }
 
 Result<ProfileLines> profile_lines(const std::string& sweep_csv, const std::string& x_key) {
@@ -318,11 +328,7 @@ Result<ProfileLines> profile_lines(const std::string& sweep_csv, const std::stri
   std::string line;
   if (!std::getline(in, line)) return Error{"sweep.csv: empty"};
   const auto header = csv_record(line);
-  auto column = [&](const std::string& name) -> Result<std::size_t> {
-    const auto it = std::find(header.begin(), header.end(), name);
-    if (it == header.end()) return Error{"sweep.csv: no column '" + name + "'"};
-    return static_cast<std::size_t>(it - header.begin());
-  };
+  auto column = [&](const std::string& name) { return column_of(header, name); };
   auto cx = column(x_key), cp = column("profile"), cs = column("settling_time"), cc = column("cycle_time");
   for (const auto* c : {&cx, &cp, &cs, &cc}) {
     if (!*c) return c->error();
@@ -420,11 +426,6 @@ Result<std::vector<std::string>> write_profile_line_plots(const ProfileLines& l,
   outputs.reserve(2);
   outputs.emplace_back((fs::path(dir) / "settling_time.png").string());
   outputs.emplace_back((fs::path(dir) / "cycle_time.png").string());
-  auto quote = [](const std::string& s) {
-    std::string q = "\"";
-    for (char c : s) q += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
-    return q + "\"";
-  };
   // one datablock per profile: x value (NaN where not settled: a gap in the line)
   std::ostringstream script;
   for (std::size_t k = 0; k < l.profiles.size(); ++k) {
@@ -453,20 +454,7 @@ Result<std::vector<std::string>> write_profile_line_plots(const ProfileLines& l,
   script << "set output " << quote(outputs[1].temp_path()) << "\nset ylabel 'cycle time [s]'\nset title "
          << quote(title + "   cycle = move + settling") << '\n'
          << plot("c");
-  auto gp = detail::Subprocess::start({"gnuplot"});
-  if (!gp) return gp.error();
-  if (auto e = (*gp)->write(script.str())) {
-    auto why = (*gp)->finish();
-    return why ? *why : *e;
-  }
-  if (auto e = (*gp)->finish()) return *e;
-  std::vector<std::string> paths;
-  for (auto& out : outputs) {
-    if (!fs::exists(out.temp_path())) return Error{out.final_path() + ": gnuplot wrote no image"};
-    if (auto e = out.commit()) return *e;
-    paths.push_back(out.final_path());
-  }
-  return paths;
+  return run_gnuplot(script.str(), outputs);
 }
 
 }  // namespace trajsim::sim
