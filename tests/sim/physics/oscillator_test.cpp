@@ -33,6 +33,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <filesystem>
 #include <numbers>
@@ -413,6 +414,71 @@ TEST(OscillatorTest, ShaperSensitivityCurvesMatchSimulation) {
   }
   std::printf("worst error %.4f %%\n", worst * 100);
   RecordProperty("shaper_curve_worst_error_percent", std::to_string(worst * 100));
+}
+
+TEST(OscillatorTest, TheTunedSCurveIsATrapezoidShapedByABoxOfItsJerkTime) {
+  // An S-curve reaching vmax and amax is the trapezoid of the same vmax and amax with its
+  // acceleration averaged over a sliding window of the jerk time t_j = amax / jmax: the
+  // trapezoid convolved with a box of length t_j, a continuous shaper. Its residual is the
+  // trapezoid's times the box's
+  //     B(f, zeta) = e^{-sigma t_j} |e^{(sigma + i w_d) t_j} - 1| / (t_j |sigma + i w_d|),
+  // undamped |sin(pi f t_j)| / (pi f t_j): tuned (f t_j = 1) it vanishes, and its 5% band is
+  // |r - 1| in [-0.0478, +0.0529], width 0.1007 of the design frequency (by bisection on B):
+  // between ZV's 0.0637 and ZVD's 0.2871, for a whole period of length (ZV: half, ZVD: one).
+  // Checked: the two transforms' ratio against B (1e-9) at f t_j = 0.25 .. 3, zeta 0 and 0.05,
+  // and the simulated ratio against B (the 2% of the tests above) at five points near the tuning.
+  //   trapezoid vmax 1.13, amax 1 (t_a = 1.13 s), 3.3 m (t_a + t_v = 2.920 s); the S-curve the
+  //   same with jmax 2 (t_j = 0.5 s, t_c = 0.63 s). With f = r / t_j, the trapezoid's own
+  //   factors sin(pi f t_a) and sin(pi f (t_a + t_v)) stay >= 0.14 on the grid and >= 0.5 at
+  //   the simulated points (whose ratio is of two simulations)
+  auto box = [](double f, double zeta, double tj) {
+    const double w = 2 * pi * f, sigma = zeta * w, wd = w * std::sqrt(1 - zeta * zeta);
+    const std::complex<double> s(sigma, wd);
+    return std::exp(-sigma * tj) * std::abs(std::exp(s * tj) - 1.0) / (tj * std::abs(s));
+  };
+  const double tj = 0.5;
+  Scenario s = load_scenario(source_dir() + "/scenarios/validation/oscillator.yaml").value();
+  s.profile.vmax = {1.13};
+  s.profile.amax = {kAmax};
+  s.profile.jmax = {kAmax / tj};
+  s.goal = {3.3};
+  const Robot robot = Robot::load(s.robot).value();
+  const auto trap = plan_scenario(s, robot, "trapezoidal").value(), scurve = plan_scenario(s, robot, "scurve").value();
+  ASSERT_NEAR(scurve.duration(), trap.duration() + tj, 1e-12);
+  for (double zeta : {0.0, 0.05}) {
+    for (int k = 1; k <= 12; ++k) {
+      const double r = 0.25 * k, f = r / tj;
+      const double ratio = residual_amplitude(scurve.axis(0), f, zeta) / residual_amplitude(trap.axis(0), f, zeta);
+      EXPECT_NEAR(ratio, box(f, zeta, tj), kClosedFormTol) << "f t_j " << r << " zeta " << zeta;
+    }
+  }
+  // the band where B <= 5% around the tuning (undamped, r = f t_j)
+  auto edge = [&](double outside) {
+    double in = 1, out = outside;
+    for (int k = 0; k < 100; ++k) {
+      const double mid = 0.5 * (in + out);
+      (box(mid / tj, 0, tj) <= 0.05 ? in : out) = mid;
+    }
+    return in;
+  };
+  const double lo = edge(0.9), hi = edge(1.1);
+  EXPECT_NEAR(lo, 0.95221, 1e-5);
+  EXPECT_NEAR(hi, 1.05289, 1e-5);
+  RecordProperty("tuned_scurve_width", std::to_string(hi - lo));
+  // simulated: the S-curve's residual over the trapezoid's
+  double worst = 0;
+  for (double r : {0.6, 0.8, 1.0, 1.25, 1.5}) {
+    const double f = r / tj, w = 2 * pi * f;
+    s.compliance.frequency_hz = f;
+    s.compliance.damping_ratio = 0.0;
+    s.hold = 4 / f;
+    const Simulation a = simulate(s, "scurve"), b = simulate(s, "trapezoidal");
+    const double v_sim = fitted_amplitude(a, s.goal[0], w, 0) / fitted_amplitude(b, s.goal[0], w, 0);
+    const double err = std::abs(v_sim - box(f, 0, tj)) / std::max(box(f, 0, tj), kZeroFloor);
+    EXPECT_LE(err, kResidualTol) << "f t_j " << r << ": box " << box(f, 0, tj) << ", simulated " << v_sim;
+    worst = std::max(worst, err);
+  }
+  RecordProperty("tuned_scurve_worst_error_percent", std::to_string(worst * 100));
 }
 
 TEST(OscillatorTest, TheShippedScenarioRunsEndToEndWithItsStatedResiduals) {
