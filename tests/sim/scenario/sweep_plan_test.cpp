@@ -276,3 +276,30 @@ TEST(SweepPlanTest, CompareSweepPlanRefusesBadValuesFirst) {
 
 }  // namespace
 }  // namespace trajsim::sim
+
+namespace trajsim::sim {
+namespace {
+
+TEST(SweepPlanTest, ShippedSweepFilesLoadAndEveryRunIsAScenario) {
+  // every scenarios/sweeps/*.yaml reads (each value checked against the base scenario), its
+  // grid's size is the product of its axes, and every run's scenario (all its values at once)
+  // parses: a sweep that fails only when it runs is caught here
+  std::size_t files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(source_dir() + "/scenarios/sweeps")) {
+    if (e.path().extension() != ".yaml") continue;
+    ++files;
+    auto plan = load_sweep(e.path().string());
+    ASSERT_TRUE(plan) << plan.error().message;
+    std::size_t product = 1;
+    for (const auto& a : plan->axes) product *= a.values.size();
+    EXPECT_EQ(plan->runs.size(), product) << e.path();
+    for (const auto& run : plan->runs) {
+      auto s = scenario_of(*plan, run);
+      ASSERT_TRUE(s) << e.path() << " " << run.id << ": " << s.error().message;
+    }
+  }
+  EXPECT_GE(files, 6u);  // die_bonder_map, jerk_sweep, the two strain-wave maps and payload sweeps
+}
+
+}  // namespace
+}  // namespace trajsim::sim
