@@ -546,6 +546,7 @@ Result<Scenario> read_scenario(const YamlReader& r, const YAML::Node& root, cons
   s.name = fs::path(source).stem().string();
   if (present(root["name"])) {
     if (auto e = r.text(root["name"], "name", s.name)) return *e;
+    if (auto e = check_output_name("name", s.name)) return r.error(root["name"], "name", e->message.substr(7));
   }
 
   // the robot, the move
@@ -649,6 +650,42 @@ Result<Scenario> read_scenario(const YamlReader& r, const YAML::Node& root, cons
 
 }  // namespace
 
+std::optional<Error> check_output_name(const std::string& what, const std::string& name) {
+  // the name as it can be printed in the message: control and non-ASCII bytes escaped
+  std::string shown;
+  for (unsigned char c : name.substr(0, kMaxNameLength + 20)) {
+    if (c < 0x20 || c >= 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", c);
+      shown += buf;
+    } else {
+      shown += static_cast<char>(c);
+    }
+  }
+  auto bad = [&](const std::string& why) { return Error{what + " = '" + shown + "': " + why}; };
+  const std::string rule = " (the name is a directory under the output root)";
+  if (name.empty()) return bad("empty" + rule);
+  if (name == "." || name == "..") return bad("not a directory name of its own" + rule);
+  if (name.size() > kMaxNameLength) return bad("longer than " + std::to_string(kMaxNameLength) + " bytes" + rule);
+  for (std::size_t i = 0; i < name.size(); ++i) {
+    const auto c = static_cast<unsigned char>(name[i]);
+    if (c == '/' || c == '\\') return bad("holds a path separator" + rule);
+    if (c < 0x20 || c == 0x7f) return bad("holds a control byte" + rule);
+    if (c < 0x80) continue;
+    // UTF-8 (what the JSON writer needs): a lead byte, then its continuation bytes 10xxxxxx
+    const int extra = (c & 0xe0) == 0xc0 && c >= 0xc2   ? 1
+                      : (c & 0xf0) == 0xe0              ? 2
+                      : (c & 0xf8) == 0xf0 && c <= 0xf4 ? 3
+                                                        : -1;
+    if (extra < 0 || i + static_cast<std::size_t>(extra) >= name.size()) return bad("is not valid UTF-8" + rule);
+    for (int k = 1; k <= extra; ++k) {
+      if ((static_cast<unsigned char>(name[i + k]) & 0xc0) != 0x80) return bad("is not valid UTF-8" + rule);
+    }
+    i += extra;
+  }
+  return std::nullopt;
+}
+
 Result<ProfileName> parse_profile_name(std::string_view name) {
   const auto plus = name.find('+');
   if (plus == std::string_view::npos) return ProfileName{std::string(name), std::nullopt};
@@ -706,6 +743,8 @@ Result<Scenario> load_scenario(const std::string& path) {
   ss << in.rdbuf();
   auto s = parse_scenario(ss.str(), path, fs::path(path).parent_path().string());
   if (!s) return s.error();
+  // a name from the file's stem ("..yaml": ".") is checked as a given one is
+  if (auto e = check_output_name("name", s->name)) return Error{path + ": " + e->message + "; give `name:`"};
   Scenario out = std::move(s).value();
   out.path = path;
   return out;

@@ -183,6 +183,9 @@ Result<SweepPlan> parse_sweep_plan(const std::string& text, const std::string& s
       return r.error(root["name"], "name", "expected a non-empty string");
     }
     plan.name = root["name"].Scalar();
+    if (auto e = check_output_name("name", plan.name)) return r.error(root["name"], "name", e->message.substr(7));
+  } else if (auto e = check_output_name("name", plan.name)) {
+    return Error{source + ": " + e->message + "; give `name:`"};
   }
 
   // the base scenario, relative to the sweep file

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <fstream>
 #include <set>
 #include <string>
 
@@ -519,6 +520,50 @@ TEST(ScenarioTest, ProfileNamesTakeAShaperAfterAPlus) {
   ASSERT_FALSE(n);
   EXPECT_EQ(n.error().message,
             "profile 'scurve+zdd': 'zdd' after the + is not a shaper (zv, zvd, zvdd, mzv, ei, 2hump_ei)");
+}
+
+}  // namespace
+}  // namespace trajsim::sim
+
+namespace trajsim::sim {
+namespace {
+
+TEST(ScenarioTest, NamesAreOneSafePathComponent) {
+  // a scenario's name is its output directory: output/<name>. Refused, with the reason:
+  // (the YAML text as written; raw bytes where the YAML escapes would make valid UTF-8)
+  const std::pair<std::string, std::string> bad[] = {
+      {"../../x", "'../../x': holds a path separator"},
+      {"/abs", "'/abs': holds a path separator"},
+      {R"("a\\b")", R"('a\b': holds a path separator)"},
+      {R"("")", "'': empty"},
+      {R"(".")", "'.': not a directory name of its own"},
+      {R"("..")", "'..': not a directory name of its own"},
+      {R"("a\tb")", R"('a\x09b': holds a control byte)"},
+      {std::string(101, 'n'), "'" + std::string(101, 'n') + "': longer than 100 bytes"},
+      {"\"\xff\xfe\"", R"('\xff\xfe': is not valid UTF-8)"},
+      {"\"caf\xc3\"", R"('caf\xc3': is not valid UTF-8)"},
+  };
+  for (const auto& [yaml, why] : bad) {
+    EXPECT_EQ(error_of("name: " + yaml + "\n" + kMinimal),
+              "s.yaml:1: name: " + why + " (the name is a directory under the output root)")
+        << yaml;
+  }
+  // accepted: printable text, UTF-8, spaces, a profile-like plus
+  const std::vector<std::string> good = {"pick place", "caf\u00e9", "ur5+zvd", std::string(100, 'n'), ".hidden"};
+  for (const std::string& ok : good) {
+    auto s = parse_scenario("name: \"" + ok + "\"\n" + kMinimal, "s.yaml", "/base");
+    ASSERT_TRUE(s) << ok << ": " << s.error().message;
+    EXPECT_EQ(s->name, ok);
+  }
+  // a name from the file's stem is checked as well
+  const std::string dir = ::testing::TempDir();
+  const std::string dots = dir + "/..yaml";
+  std::ofstream(dots) << kMinimal;
+  auto s = load_scenario(dots);
+  ASSERT_FALSE(s);
+  EXPECT_EQ(s.error().message, dots +
+                                   ": name = '.': not a directory name of its own (the name is a directory "
+                                   "under the output root); give `name:`");
 }
 
 }  // namespace

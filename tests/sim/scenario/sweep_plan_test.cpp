@@ -152,6 +152,10 @@ TEST(SweepPlanTest, BadSweepFilesNameTheFileTheLineAndTheKey) {
        {":3: grid.profile: 'zigzag' is not a point-to-point profile"}},
       {"duplicate_value", "grid:\n  hold: [1, 1]\n", {":3: grid.hold: the value 1 appears twice"}},
       {"no_grid", "name: x\n", {"grid: missing"}},
+      {"escaping_name",
+       "name: ../../x\ngrid:\n  hold: [1]\n",
+       {":2: name: '../../x': holds a path separator (the name is a directory under the output root)"}},
+      {"dot_name", "name: \"..\"\ngrid:\n  hold: [1]\n", {":2: name: '..': not a directory name of its own"}},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.name);

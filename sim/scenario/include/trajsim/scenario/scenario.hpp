@@ -38,6 +38,14 @@ struct ProfileName {
   std::optional<planners::ShaperType> shaper;
 };
 
+/// The longest scenario or sweep name [bytes].
+inline constexpr std::size_t kMaxNameLength = 100;
+
+/// A scenario's or sweep's name becomes one directory under the output root, so it must be
+/// one safe path component: 1 to kMaxNameLength bytes of printable text (no control bytes,
+/// valid UTF-8), no '/' or '\\', not "." or "..". The error reads "`what` = 'NAME': why".
+std::optional<Error> check_output_name(const std::string& what, const std::string& name);
+
 /// Splits `name` at its '+'. Errors: an unknown shaper after it (the family is checked by
 /// the planner that takes it).
 Result<ProfileName> parse_profile_name(std::string_view name);
