@@ -10,6 +10,7 @@
 #include <string>
 
 #include "trajsim/io/atomic_path.hpp"
+#include "trajsim/io/input_file.hpp"
 #include "cli_util.hpp"
 #include "trajsim/planners/planner.hpp"
 #include "trajsim/render/advantage_map.hpp"
@@ -50,10 +51,10 @@ int run_lines(const MapOptions& o, const std::string& csv, std::chrono::steady_c
 
 int run_map(const MapOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  std::ifstream in(fs::path(o.dir) / "sweep.csv");
-  if (!in) return fail("map", Error{o.dir + "/sweep.csv: cannot read (run `trajsim sweep` first)"});
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::string table = (fs::path(o.dir) / "sweep.csv").string();
+  if (!fs::exists(table)) return fail("map", Error{o.dir + "/sweep.csv: cannot read (run `trajsim sweep` first)"});
+  auto text = sim::read_input_file(table, sim::kMaxTableBytes, "sweep table");
+  if (!text) return fail("map", text.error());
   const auto comma = o.profiles.find(',');
   if (comma == std::string::npos) return fail("map", Error{"--profiles: two profiles a,b are needed"});
   const std::string a = o.profiles.substr(0, comma), b = o.profiles.substr(comma + 1);
@@ -61,8 +62,8 @@ int run_map(const MapOptions& o) {
   if (!band) return fail("map", band.error());
   if (band->size() != 2 || !((*band)[0] < (*band)[1]))
     return fail("map", Error{"--band: two fractions lo,hi with lo < hi"});
-  if (o.y.empty()) return run_lines(o, text.str(), t0);
-  auto m = sim::advantage_map(text.str(), o.x, o.y, a, b);
+  if (o.y.empty()) return run_lines(o, *text, t0);
+  auto m = sim::advantage_map(*text, o.x, o.y, a, b);
   if (!m) return fail("map", m.error());
   const std::string out = o.out.empty() ? o.dir : o.out;
   std::error_code ec;

@@ -164,7 +164,7 @@ TEST(SweepCommandTest, BadInputExitsTwoWithOneLine) {
       {"bad_key.yaml", "bad_key.yaml:3: grid.profile.jmax = 0:"},
       {"bad_range.yaml", "bad_range.yaml:3: grid.hold.step: missing"},
       {"infeasible.yaml", "infeasible.yaml: run r0001 (trapezoidal profile.duration=0.01):"},
-      {"nowhere.yaml", "nowhere.yaml: cannot read the sweep file"}};
+      {"nowhere.yaml", "nowhere.yaml: no such file (the sweep file)"}};
   for (const auto& [file, expected] : cases) {
     SCOPED_TRACE(file);
     const fs::path out = dir / (std::string("out_") + file);

@@ -18,6 +18,7 @@ target_compile_definitions(layout_test PRIVATE TRAJSIM_DEFAULT_SOURCE_DIR="${PRO
 
 trajsim_sim_test(io atomic_path_test LIBS trajsim::io LABEL unit)
 trajsim_sim_test(io subprocess_test LIBS trajsim::io LABEL unit)
+trajsim_sim_test(io input_file_test LIBS trajsim::io LABEL unit)
 
 trajsim_sim_test(scenario scenario_test LIBS trajsim::scenario LABEL unit)
 trajsim_sim_test(scenario sweep_plan_test LIBS trajsim::scenario LABEL unit)

@@ -15,6 +15,7 @@
 #include <sstream>
 #include <utility>
 
+#include "trajsim/io/input_file.hpp"
 #include "mjcf_writer.hpp"
 #include "urdf_overlay.hpp"
 
@@ -85,13 +86,9 @@ Result<MjcfModel> import_urdf_string(const std::string& urdf, const std::string&
 }
 
 Result<MjcfModel> import_urdf_file(const std::string& path) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) return Error{path + ": no such file"};
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in) return Error{path + ": cannot read the file"};
-  return import_urdf_string(text.str(), fs::path(path).parent_path().string(), path);
+  auto text = read_input_file(path, kMaxRobotFileBytes, "URDF file");
+  if (!text) return text.error();
+  return import_urdf_string(*text, fs::path(path).parent_path().string(), path);
 }
 
 }  // namespace trajsim::sim

@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 
+#include "trajsim/io/input_file.hpp"
 #include "trajsim/io/text.hpp"
 #include "yaml_reader.hpp"
 
@@ -737,11 +738,9 @@ Result<Scenario> parse_scenario(const std::string& text, const std::string& sour
 }
 
 Result<Scenario> load_scenario(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return Error{path + ": cannot read the scenario file"};
-  std::stringstream ss;
-  ss << in.rdbuf();
-  auto s = parse_scenario(ss.str(), path, fs::path(path).parent_path().string());
+  auto text = read_input_file(path, kMaxScenarioBytes, "scenario file");
+  if (!text) return text.error();
+  auto s = parse_scenario(*text, path, fs::path(path).parent_path().string());
   if (!s) return s.error();
   // a name from the file's stem ("..yaml": ".") is checked as a given one is
   if (auto e = check_output_name("name", s->name)) return Error{path + ": " + e->message + "; give `name:`"};

@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "trajsim/io/input_file.hpp"
 #include "trajsim/planners/planner.hpp"
 #include "yaml_reader.hpp"
 
@@ -278,11 +279,9 @@ std::vector<SweepRun> expand_grid(const std::vector<SweepAxis>& axes, const std:
 }
 
 Result<SweepPlan> load_sweep(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return Error{path + ": cannot read the sweep file"};
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_sweep_plan(ss.str(), path, fs::path(path).parent_path().string());
+  auto text = read_input_file(path, kMaxScenarioBytes, "sweep file");
+  if (!text) return text.error();
+  return parse_sweep_plan(*text, path, fs::path(path).parent_path().string());
 }
 
 Result<Scenario> scenario_of(const SweepPlan& plan, const SweepRun& run) {

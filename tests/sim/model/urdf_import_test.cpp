@@ -43,7 +43,7 @@ TEST_F(UrdfImportTest, UrdfMistakesAreErrors) {
   // a file that is not there
   auto missing = import_urdf_file((dir_ / "absent.urdf").string());
   ASSERT_FALSE(missing.ok());
-  EXPECT_EQ(missing.error().message, (dir_ / "absent.urdf").string() + ": no such file");
+  EXPECT_EQ(missing.error().message, (dir_ / "absent.urdf").string() + ": no such file (the URDF file)");
 
   // a moving link without mass: MuJoCo's compiler refuses it, and the message names the file
   auto massless = load(
