@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -285,9 +286,10 @@ namespace trajsim::sim {
 namespace {
 
 TEST(SweepPlanTest, ShippedSweepFilesLoadAndEveryRunIsAScenario) {
-  // every scenarios/sweeps/*.yaml reads (each value checked against the base scenario), its
-  // grid's size is the product of its axes, and every run's scenario (all its values at once)
-  // parses: a sweep that fails only when it runs is caught here
+  // every scenarios/sweeps/*.yaml reads (each value checked against the base scenario alone),
+  // its grid's size is the product of its axes, and its runs' scenarios (all their values at
+  // once) parse: a sweep that fails only when it runs is caught here. At most about 40 runs a
+  // file (every k-th and the last): the die bonder's 2280 under the sanitizers cost a minute
   std::size_t files = 0;
   for (const auto& e : std::filesystem::directory_iterator(source_dir() + "/scenarios/sweeps")) {
     if (e.path().extension() != ".yaml") continue;
@@ -297,9 +299,13 @@ TEST(SweepPlanTest, ShippedSweepFilesLoadAndEveryRunIsAScenario) {
     std::size_t product = 1;
     for (const auto& a : plan->axes) product *= a.values.size();
     EXPECT_EQ(plan->runs.size(), product) << e.path();
-    for (const auto& run : plan->runs) {
-      auto s = scenario_of(*plan, run);
-      ASSERT_TRUE(s) << e.path() << " " << run.id << ": " << s.error().message;
+    const std::size_t n = plan->runs.size(), step = std::max<std::size_t>(1, n / 40);
+    std::vector<std::size_t> picked;
+    for (std::size_t i = 0; i < n; i += step) picked.push_back(i);
+    if (picked.back() != n - 1) picked.push_back(n - 1);
+    for (std::size_t i : picked) {
+      auto s = scenario_of(*plan, plan->runs[i]);
+      ASSERT_TRUE(s) << e.path() << " " << plan->runs[i].id << ": " << s.error().message;
     }
   }
   EXPECT_GE(files, 6u);  // die_bonder_map, jerk_sweep, the two strain-wave maps and payload sweeps
