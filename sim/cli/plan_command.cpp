@@ -1,5 +1,7 @@
 #include "plan_command.hpp"
 
+#include <unistd.h>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -233,7 +235,9 @@ std::optional<Error> write_samples(const JointTrajectory& traj, const std::strin
     return invalid("--dt", dt, "would write " + format_number(count) + " samples (the limit is 1e7)");
   }
   AtomicPath target(path);
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> owned(std::fopen(target.temp_path().c_str(), "wb"), &std::fclose);
+  const int fd = sim::create_exclusive(target.temp_path());
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> owned(fd >= 0 ? ::fdopen(fd, "wb") : nullptr, &std::fclose);
+  if (fd >= 0 && !owned) ::close(fd);
   if (!owned) return Error{"--samples: " + path + ": cannot create (" + std::strerror(errno) + ")"};
   std::FILE* file = owned.get();
   // header

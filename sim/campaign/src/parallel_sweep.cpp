@@ -1,5 +1,7 @@
 #include "trajsim/campaign/parallel_sweep.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -130,8 +132,19 @@ std::optional<Error> link_run(const fs::path& from, const fs::path& to) {
   for (const char* f : kRunFiles) {
     // through a temporary name, so the final name only ever holds a whole file
     AtomicPath target((to / f).string());
+    // a hard link never follows what is at its name; across file systems a copy, into a file
+    // created exclusively (copy_file would follow a link planted at the name)
     fs::create_hard_link(from / f, target.temp_path(), ec);
-    if (ec) fs::copy_file(from / f, target.temp_path(), fs::copy_options::overwrite_existing, ec);
+    if (ec) {
+      ec.clear();
+      const int fd = create_exclusive(target.temp_path());
+      if (fd < 0) {
+        ec = std::error_code(errno, std::generic_category());
+      } else {
+        ::close(fd);
+        fs::copy_file(from / f, target.temp_path(), fs::copy_options::overwrite_existing, ec);
+      }
+    }
     if (ec)
       return Error{(to / f).string() + ": cannot link or copy from " + (from / f).string() + " (" + ec.message() + ")"};
     if (auto e = target.commit()) return *e;

@@ -1,9 +1,12 @@
 #include "trajsim/io/atomic_path.hpp"
 
 #include <fcntl.h>
+#include <sys/random.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
+#include <cstdint>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -36,8 +39,23 @@ int sync_file(const std::string& path) {
 
 }  // namespace
 
-AtomicPath::AtomicPath(std::string final_path) : final_path_(std::move(final_path)) {
-  temp_path_ = final_path_ + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(g_sequence++);
+std::string temporary_name(const std::string& final_path) {
+  // 64 random bits: a name nobody can plant a link at beforehand
+  std::uint64_t r = 0;
+  if (::getrandom(&r, sizeof r, 0) != static_cast<ssize_t>(sizeof r)) {
+    // no entropy (not expected on Linux >= 3.17): the clock's bits, still unguessable in practice
+    r = static_cast<std::uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count()) * 0x9e3779b97f4a7c15ull;
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(r));
+  return final_path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(g_sequence++) + "-" + hex;
+}
+
+AtomicPath::AtomicPath(std::string final_path)
+    : final_path_(std::move(final_path)), temp_path_(temporary_name(final_path_)) {}
+
+int create_exclusive(const std::string& path) {
+  return ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
 }
 
 AtomicPath::~AtomicPath() { discard(); }
@@ -92,7 +110,7 @@ std::optional<Error> AtomicPath::commit() {
 
 std::optional<Error> write_file_atomic(const std::string& path, std::string_view content) {
   AtomicPath target(path);
-  const int fd = ::open(target.temp_path().c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  const int fd = create_exclusive(target.temp_path());
   if (fd < 0) return Error{path + ": cannot create (" + reason(errno) + ")"};
 
   // write all of it, across partial writes and signals

@@ -336,8 +336,9 @@ Result<std::unique_ptr<H5Recorder>> H5Recorder::create(const std::string& final_
   st->actuators = static_cast<std::size_t>(actuators);
   const std::string& temp = st->target.temp_path();
 
-  // create the temporary file ourselves first, for a plain reason when the directory is not writable
-  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  // create the temporary file ourselves first, exclusively and never through a link (HDF5
+  // then truncates this file of ours), and for a plain reason when the directory is not writable
+  const int fd = create_exclusive(temp);
   if (fd < 0) return Error{final_path + ": cannot create (" + std::strerror(errno) + ")"};
   ::close(fd);
 

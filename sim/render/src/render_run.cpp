@@ -1,10 +1,14 @@
 #include "trajsim/render/render_run.hpp"
 
+#include <sys/stat.h>
+
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cerrno>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -389,16 +393,14 @@ long frame_count(double t0, double t1, double fps) { return static_cast<long>(st
 class FramesDir {
  public:
   explicit FramesDir(const std::string& run_dir)
-      : final_((fs::path(run_dir) / "frames").string()), temp_(final_ + ".tmp-" + std::to_string(::getpid())) {}
+      : final_((fs::path(run_dir) / "frames").string()), temp_(temporary_name(final_)) {}
   ~FramesDir() {
     std::error_code ec;
     if (!committed_) fs::remove_all(temp_, ec);
   }
   std::optional<Error> create() {
-    std::error_code ec;
-    fs::remove_all(temp_, ec);
-    fs::create_directories(temp_, ec);
-    if (ec) return Error{final_ + ": cannot create (" + ec.message() + ")"};
+    // mkdir: fails on anything already there, a planted link included (the name is unguessable)
+    if (::mkdir(temp_.c_str(), 0777) != 0) return Error{final_ + ": cannot create (" + std::strerror(errno) + ")"};
     return std::nullopt;
   }
   // a plain write: the directory is renamed into place whole, once complete

@@ -3,6 +3,7 @@
 #include "trajsim/io/atomic_path.hpp"
 
 #include <gtest/gtest.h>
+#include <cerrno>
 #include <unistd.h>
 
 #include <filesystem>
@@ -60,6 +61,44 @@ TEST_F(AtomicPathTest, TempNameIsBesideTheFinalNameAndUnique) {
   EXPECT_FALSE(a.committed());
   // the constructor creates nothing
   EXPECT_TRUE(entries().empty());
+}
+
+TEST_F(AtomicPathTest, TempNamesEndInSixteenRandomHexDigits) {
+  // <final>.tmp-<pid>-<n>-<16 hex>: the random part differs between any two names (64 bits:
+  // 1000 names, no repeat of it)
+  const std::string final_path = path("summary.json");
+  std::set<std::string> randoms;
+  for (int i = 0; i < 1000; ++i) {
+    AtomicPath a(final_path);
+    const std::string& t = a.temp_path();
+    const std::string tail = t.substr(t.rfind('-') + 1);
+    ASSERT_EQ(tail.size(), 16u) << t;
+    EXPECT_EQ(tail.find_first_not_of("0123456789abcdef"), std::string::npos) << t;
+    randoms.insert(tail);
+  }
+  EXPECT_EQ(randoms.size(), 1000u);
+}
+
+TEST_F(AtomicPathTest, CreateExclusiveNeverOpensWhatIsAlreadyThere) {
+  // a planted link (to a file of the victim's) and a planted file are refused with EEXIST, and
+  // the link's target is not touched; a free name is created empty
+  const std::string victim = path("victim.txt"), link = path("summary.json.tmp-1-0"), file = path("planted");
+  write_text(victim, "precious");
+  fs::create_symlink(victim, link);
+  write_text(file, "x");
+  for (const std::string& p : {link, file}) {
+    errno = 0;
+    EXPECT_EQ(create_exclusive(p), -1) << p;
+    EXPECT_EQ(errno, EEXIST) << p;
+  }
+  EXPECT_EQ(read_text(victim), "precious");
+  fs::create_symlink(path("nowhere"), path("dangling"));  // a dangling link too
+  EXPECT_EQ(create_exclusive(path("dangling")), -1);
+  EXPECT_FALSE(fs::exists(path("nowhere")));
+  const int fd = create_exclusive(path("fresh"));
+  ASSERT_GE(fd, 0);
+  ::close(fd);
+  EXPECT_EQ(fs::file_size(path("fresh")), 0u);
 }
 
 TEST_F(AtomicPathTest, CommitRenamesOntoTheFinalName) {

@@ -14,9 +14,11 @@ namespace trajsim::sim {
 
 class AtomicPath {
  public:
-  /// Chooses the temporary name "<final_path>.tmp-<pid>-<n>" (n counts the
-  /// AtomicPaths of this process, so concurrent writers never share a name).
-  /// Creates nothing: the writer creates temp_path() itself.
+  /// Chooses the temporary name "<final_path>.tmp-<pid>-<n>-<64 random bits in hex>" (n
+  /// counts the AtomicPaths of this process, so concurrent writers never share a name; the
+  /// random part makes it unguessable, so no link can be planted there beforehand).
+  /// Creates nothing: the writer creates temp_path() itself, with create_exclusive() when
+  /// it opens the file itself.
   explicit AtomicPath(std::string final_path);
 
   /// Removes the temporary file unless committed.
@@ -45,6 +47,15 @@ class AtomicPath {
   std::string temp_path_;
   bool committed_ = false;
 };
+
+/// A temporary name beside `final_path`, as AtomicPath chooses it (unguessable, never
+/// repeated in a process); for a temporary directory, create it with mkdir (never through a
+/// link).
+std::string temporary_name(const std::string& final_path);
+
+/// Creates `path` for writing only if nothing is there, not even a link (O_CREAT | O_EXCL |
+/// O_NOFOLLOW): a file descriptor, or -1 with errno set.
+int create_exclusive(const std::string& path);
 
 /// Writes `content` to `path` atomically: a temporary file beside it, fsync,
 /// rename. Errors name `path` and the reason.
