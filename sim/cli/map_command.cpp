@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -26,27 +27,35 @@ struct MapOptions {
   std::string dir, x, y, profiles = "scurve,trapezoidal", out, band = "0.4,0.6", title;
 };
 
-// one axis: every profile's settling and cycle time against x
-int run_lines(const MapOptions& o, const std::string& csv, std::chrono::steady_clock::time_point t0) {
-  auto l = sim::profile_lines(csv, o.x);
-  if (!l) return fail("map", l.error());
+// STEM.csv and STEM.md into the output directory, then the two plots (draw(out, title));
+// prints the table and what was written
+int write_outputs(const MapOptions& o, const std::string& stem, const std::string& csv, const std::string& md,
+                  std::chrono::steady_clock::time_point t0,
+                  const std::function<Result<std::vector<std::string>>(const std::string&, const std::string&)>& draw) {
   const std::string out = o.out.empty() ? o.dir : o.out;
   std::error_code ec;
   fs::create_directories(out, ec);
-  if (auto e = sim::write_file_atomic((fs::path(out) / "lines.csv").string(), sim::profile_lines_csv(*l)))
-    return fail("map", *e);
-  const std::string md = sim::profile_lines_markdown(*l);
-  if (auto e = sim::write_file_atomic((fs::path(out) / "lines.md").string(), md)) return fail("map", *e);
-  auto plots = sim::write_profile_line_plots(*l, out, o.title.empty() ? fs::path(o.dir).filename().string() : o.title);
+  if (auto e = sim::write_file_atomic((fs::path(out) / (stem + ".csv")).string(), csv)) return fail("map", *e);
+  if (auto e = sim::write_file_atomic((fs::path(out) / (stem + ".md")).string(), md)) return fail("map", *e);
+  auto plots = draw(out, o.title.empty() ? fs::path(o.dir).filename().string() : o.title);
   if (!plots) {
     std::fprintf(stderr, "trajsim map: %s\n", plots.error().message.c_str());
     return 1;
   }
   std::fputs(md.c_str(), stdout);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("\nwrote %s/lines.{csv,md}, %s, %s (%.2f s)\n", out.c_str(), (*plots)[0].c_str(), (*plots)[1].c_str(),
-              wall);
+  std::printf("\nwrote %s/%s.{csv,md}, %s, %s (%.2f s)\n", out.c_str(), stem.c_str(), (*plots)[0].c_str(),
+              (*plots)[1].c_str(), wall);
   return 0;
+}
+
+// one axis: every profile's settling and cycle time against x
+int run_lines(const MapOptions& o, const std::string& csv, std::chrono::steady_clock::time_point t0) {
+  auto l = sim::profile_lines(csv, o.x);
+  if (!l) return fail("map", l.error());
+  return write_outputs(
+      o, "lines", sim::profile_lines_csv(*l), sim::profile_lines_markdown(*l), t0,
+      [&](const std::string& out, const std::string& title) { return sim::write_profile_line_plots(*l, out, title); });
 }
 
 int run_map(const MapOptions& o) {
@@ -65,24 +74,10 @@ int run_map(const MapOptions& o) {
   if (o.y.empty()) return run_lines(o, *text, t0);
   auto m = sim::advantage_map(*text, o.x, o.y, a, b);
   if (!m) return fail("map", m.error());
-  const std::string out = o.out.empty() ? o.dir : o.out;
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (auto e = sim::write_file_atomic((fs::path(out) / "map.csv").string(), sim::advantage_map_csv(*m)))
-    return fail("map", *e);
-  const std::string md = sim::advantage_map_markdown(*m, (*band)[0], (*band)[1]);
-  if (auto e = sim::write_file_atomic((fs::path(out) / "map.md").string(), md)) return fail("map", *e);
-  auto plots = sim::write_advantage_plots(*m, out, o.title.empty() ? fs::path(o.dir).filename().string() : o.title,
-                                          (*band)[0], (*band)[1]);
-  if (!plots) {
-    std::fprintf(stderr, "trajsim map: %s\n", plots.error().message.c_str());
-    return 1;
-  }
-  std::fputs(md.c_str(), stdout);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("\nwrote %s/map.{csv,md}, %s, %s (%.2f s)\n", out.c_str(), (*plots)[0].c_str(), (*plots)[1].c_str(),
-              wall);
-  return 0;
+  return write_outputs(o, "map", sim::advantage_map_csv(*m), sim::advantage_map_markdown(*m, (*band)[0], (*band)[1]),
+                       t0, [&](const std::string& out, const std::string& title) {
+                         return sim::write_advantage_plots(*m, out, title, (*band)[0], (*band)[1]);
+                       });
 }
 
 struct ResidualOptions {

@@ -113,6 +113,40 @@ Result<std::size_t> column_of(const std::vector<std::string>& header, const std:
   return static_cast<std::size_t>(it - header.begin());
 }
 
+// One row of a sweep table: its line number and the fields of the columns asked for.
+struct SweepRow {
+  int line = 0;
+  std::vector<std::string> fields;
+};
+
+// The rows of sweep.csv with the fields of `columns`, in that order. Errors: an empty table, a
+// missing column, a row whose field count differs from the header.
+Result<std::vector<SweepRow>> sweep_rows(const std::string& sweep_csv, const std::vector<std::string>& columns) {
+  std::istringstream in(sweep_csv);
+  std::string line;
+  if (!std::getline(in, line)) return Error{"sweep.csv: empty"};
+  const auto header = csv_record(line);
+  std::vector<std::size_t> at;
+  for (const auto& name : columns) {
+    auto c = column_of(header, name);
+    if (!c) return c.error();
+    at.push_back(*c);
+  }
+  std::vector<SweepRow> rows;
+  int line_no = 1;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty()) continue;
+    const auto f = csv_record(line);
+    if (f.size() != header.size())
+      return Error{"sweep.csv:" + std::to_string(line_no) + ": field count differs from the header"};
+    SweepRow row{line_no, {}};
+    for (std::size_t c : at) row.fields.push_back(f[c]);
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
 }  // namespace
 
 std::optional<double> MapCell::settling_advantage() const {
@@ -128,38 +162,25 @@ std::optional<double> MapCell::cycle_advantage() const {
 
 Result<AdvantageMap> advantage_map(const std::string& sweep_csv, const std::string& x_key, const std::string& y_key,
                                    const std::string& a, const std::string& b) {
-  std::istringstream in(sweep_csv);
-  std::string line;
-  if (!std::getline(in, line)) return Error{"sweep.csv: empty"};
-  const auto header = csv_record(line);
-  auto column = [&](const std::string& name) { return column_of(header, name); };
-  auto cx = column(x_key), cy = column(y_key), cp = column("profile"), cs = column("settling_time"),
-       cc = column("cycle_time");
-  for (const auto* c : {&cx, &cy, &cp, &cs, &cc}) {
-    if (!*c) return c->error();
-  }
+  auto rows = sweep_rows(sweep_csv, {x_key, y_key, "profile", "settling_time", "cycle_time"});
+  if (!rows) return rows.error();
   AdvantageMap m{x_key, y_key, a, b, {}, {}, {}};
   std::map<std::pair<double, double>, MapCell> cells;
-  int line_no = 1, seen_a = 0, seen_b = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (line.empty()) continue;
-    const auto f = csv_record(line);
-    if (f.size() != header.size())
-      return Error{"sweep.csv:" + std::to_string(line_no) + ": field count differs from the header"};
-    const auto x = first_number(f[*cx]), y = first_number(f[*cy]);
+  int seen_a = 0, seen_b = 0;
+  for (const auto& [line_no, f] : *rows) {
+    const auto x = first_number(f[0]), y = first_number(f[1]);
     if (!x || !y)
-      return Error{"sweep.csv:" + std::to_string(line_no) + ": no number in '" + f[*cx] + "' or '" + f[*cy] + "'"};
+      return Error{"sweep.csv:" + std::to_string(line_no) + ": no number in '" + f[0] + "' or '" + f[1] + "'"};
     MapCell& cell = cells[{*x, *y}];
     cell.x = *x;
     cell.y = *y;
-    if (f[*cp] == a) {
-      cell.settle_a = number_or_null(f[*cs]);
-      cell.cycle_a = number_or_null(f[*cc]);
+    if (f[2] == a) {
+      cell.settle_a = number_or_null(f[3]);
+      cell.cycle_a = number_or_null(f[4]);
       ++seen_a;
-    } else if (f[*cp] == b) {
-      cell.settle_b = number_or_null(f[*cs]);
-      cell.cycle_b = number_or_null(f[*cc]);
+    } else if (f[2] == b) {
+      cell.settle_b = number_or_null(f[3]);
+      cell.cycle_b = number_or_null(f[4]);
       ++seen_b;
     }
   }
@@ -324,38 +345,25 @@ Result<std::vector<std::string>> write_advantage_plots(const AdvantageMap& m, co
 }
 
 Result<ProfileLines> profile_lines(const std::string& sweep_csv, const std::string& x_key) {
-  std::istringstream in(sweep_csv);
-  std::string line;
-  if (!std::getline(in, line)) return Error{"sweep.csv: empty"};
-  const auto header = csv_record(line);
-  auto column = [&](const std::string& name) { return column_of(header, name); };
-  auto cx = column(x_key), cp = column("profile"), cs = column("settling_time"), cc = column("cycle_time");
-  for (const auto* c : {&cx, &cp, &cs, &cc}) {
-    if (!*c) return c->error();
-  }
+  auto rows = sweep_rows(sweep_csv, {x_key, "profile", "settling_time", "cycle_time"});
+  if (!rows) return rows.error();
   struct Point {
     std::optional<double> settle, cycle;
   };
   std::map<std::string, std::map<double, Point>> by_profile;
   ProfileLines l;
   l.x_key = x_key;
-  int line_no = 1;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (line.empty()) continue;
-    const auto f = csv_record(line);
-    if (f.size() != header.size())
-      return Error{"sweep.csv:" + std::to_string(line_no) + ": field count differs from the header"};
-    const auto x = first_number(f[*cx]);
-    if (!x) return Error{"sweep.csv:" + std::to_string(line_no) + ": no number in '" + f[*cx] + "'"};
-    const std::string& profile = f[*cp];
+  for (const auto& [line_no, f] : *rows) {
+    const auto x = first_number(f[0]);
+    if (!x) return Error{"sweep.csv:" + std::to_string(line_no) + ": no number in '" + f[0] + "'"};
+    const std::string& profile = f[1];
     if (!by_profile.count(profile)) l.profiles.push_back(profile);
     auto& points = by_profile[profile];
     if (points.count(*x)) {
       return Error{"sweep.csv:" + std::to_string(line_no) + ": a second run of " + profile + " at " + x_key + " = " +
-                   f[*cx] + ": the sweep varies another key (map it with --y)"};
+                   f[0] + ": the sweep varies another key (map it with --y)"};
     }
-    points[*x] = Point{number_or_null(f[*cs]), number_or_null(f[*cc])};
+    points[*x] = Point{number_or_null(f[2]), number_or_null(f[3])};
     l.xs.push_back(*x);
   }
   if (l.profiles.empty()) return Error{"sweep.csv: no runs"};

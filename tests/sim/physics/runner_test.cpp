@@ -131,6 +131,24 @@ TEST(RunnerTest, ComputedTorqueErrorConvergesAtSecondOrderInTheTimestep) {
   EXPECT_LT(err[0] / err[1], 5.0);
 }
 
+// torque.energy of a run at timestep h (the controller every step), unlimited actuators
+double run_energy(const Robot& plant, const planners::JointTrajectory& traj, Controller& c, double h, double hold) {
+  MetricsConfig mc;
+  mc.joints = plant.dof();
+  mc.effort_limits.assign(plant.dof(), std::numeric_limits<double>::infinity());
+  mc.duration = traj.duration();
+  mc.hold = hold;
+  mc.sample_period = h;
+  auto metrics = MetricsAccumulator::create(mc).value();
+  RunConfig cfg;
+  cfg.timestep = h;
+  cfg.hold = hold;
+  SampleSink* sinks[] = {&metrics};
+  const RunOutcome out = run_trajectory(plant, traj, c, cfg, sinks);
+  EXPECT_TRUE(out.ok) << out.error;
+  return metrics.finish().torque.energy;
+}
+
 TEST(RunnerTest, TorqueEnergyIsTheCartsKineticEnergyInAndOut) {
   // torque.energy = int |tau . qd| dt. On the 2 kg cart (no gravity, no friction) tracking a
   // quintic 0 -> d in T exactly, the power m a v is positive while it speeds up and negative
@@ -142,21 +160,7 @@ TEST(RunnerTest, TorqueEnergyIsTheCartsKineticEnergyInAndOut) {
   const double d = 0.3, T = 1.0, expected = 2.0 * std::pow(15.0 * d / (8.0 * T), 2);
   for (double h : {1e-3, 1.25e-4}) {
     ComputedTorqueController ct(cart, {400.0}, {40.0});
-    MetricsConfig mc;
-    mc.joints = 1;
-    mc.effort_limits = {std::numeric_limits<double>::infinity()};
-    mc.duration = T;
-    mc.hold = 0.5;
-    mc.tool_target = Eigen::Vector3d(d, 0, 0);
-    mc.sample_period = h;
-    auto metrics = MetricsAccumulator::create(mc);
-    ASSERT_TRUE(metrics) << metrics.error().message;
-    RunConfig cfg;
-    cfg.timestep = h;
-    cfg.hold = 0.5;
-    SampleSink* sinks[] = {&*metrics};
-    ASSERT_TRUE(run_trajectory(cart, quintic({0.0}, {d}, T), ct, cfg, sinks).ok);
-    const double energy = metrics->finish().torque.energy;
+    const double energy = run_energy(cart, quintic({0.0}, {d}, T), ct, h, 0.5);
     RecordProperty("energy_J_at_" + std::to_string(static_cast<int>(std::lround(1.0 / h))) + "_Hz",
                    std::to_string(energy));
     EXPECT_NEAR(energy, expected, 1e-5 * expected) << "timestep " << h;
@@ -173,20 +177,7 @@ TEST(RunnerTest, Ur5TorqueEnergyIsTheSameAtOneAndEightKilohertz) {
   for (int k = 0; k < 2; ++k) {
     const double h = k == 0 ? 1e-3 : 1.25e-4;
     ComputedTorqueController ct(ur5, std::vector<double>(6, 400), std::vector<double>(6, 40));
-    MetricsConfig mc;
-    mc.joints = 6;
-    mc.effort_limits.assign(6, std::numeric_limits<double>::infinity());
-    mc.duration = 1.5;
-    mc.hold = 0.2;
-    mc.sample_period = h;
-    auto metrics = MetricsAccumulator::create(mc);
-    ASSERT_TRUE(metrics) << metrics.error().message;
-    RunConfig cfg;
-    cfg.timestep = h;
-    cfg.hold = 0.2;
-    SampleSink* sinks[] = {&*metrics};
-    ASSERT_TRUE(run_trajectory(ur5, quintic(kUr5Start, kUr5Goal, 1.5), ct, cfg, sinks).ok);
-    energy[k] = metrics->finish().torque.energy;
+    energy[k] = run_energy(ur5, quintic(kUr5Start, kUr5Goal, 1.5), ct, h, 0.2);
   }
   RecordProperty("energy_J_1kHz", std::to_string(energy[0]));
   RecordProperty("energy_J_8kHz", std::to_string(energy[1]));
