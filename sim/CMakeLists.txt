@@ -94,9 +94,9 @@ if(TRAJSIM_BUILD_SIM)
     PUBLIC trajsim::model trajsim::metrics)
   trajsim_add_area(records SOURCES h5_recorder.cpp summary.cpp results_table.cpp
     PUBLIC trajsim::metrics nlohmann_json::nlohmann_json PRIVATE trajsim::io HDF5::HDF5)
-  trajsim_add_area(campaign SOURCES run_scenario.cpp compare.cpp pareto.cpp parallel_sweep.cpp residual.cpp
+  trajsim_add_area(campaign SOURCES run_scenario.cpp compare.cpp pareto.cpp parallel_sweep.cpp residual.cpp tune.cpp
     PUBLIC trajsim::physics trajsim::records trajsim::scenario nlohmann_json::nlohmann_json Threads::Threads
-    PRIVATE trajsim::io)
+    PRIVATE trajsim::io yaml-cpp)
   trajsim_add_area(render SOURCES renderer.cpp video.cpp plots.cpp report.cpp render_run.cpp advantage_map.cpp
     PUBLIC trajsim::records trajsim::model PRIVATE trajsim::io PkgConfig::OSMESA ZLIB::ZLIB)
 

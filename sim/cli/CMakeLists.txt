@@ -15,7 +15,7 @@ target_precompile_headers(trajsim PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp>)
 # the simulation commands exist when the simulation library is built
 if(TARGET trajsim_sim)
   target_sources(trajsim PRIVATE run_command.cpp compare_command.cpp check_command.cpp render_flags.cpp sweep_command.cpp
-    merge_command.cpp map_command.cpp)
+    merge_command.cpp map_command.cpp tune_command.cpp)
   target_link_libraries(trajsim PRIVATE trajsim::sim)
   target_compile_definitions(trajsim PRIVATE TRAJSIM_HAVE_SIM=1)
 endif()

@@ -16,6 +16,7 @@
 #include "run_command.hpp"
 #include "sweep_command.hpp"
 #include "map_command.hpp"
+#include "tune_command.hpp"
 #endif
 
 int main(int argc, char** argv) {
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
   commands["merge"] = trajsim::cli::add_merge_command(app);
   commands["map"] = trajsim::cli::add_map_command(app);
   commands["residual"] = trajsim::cli::add_residual_command(app);
+  commands["tune"] = trajsim::cli::add_tune_command(app);
 #endif
 
   try {

@@ -49,11 +49,12 @@ std::string clock_text(double s) {
   return buf;
 }
 
-// "[12/40] 30% 2.1 runs/s ETA 0:13  r0011 scurve profile.jmax=100", rewritten in place
-void progress_line(const sim::SweepProgress& p) {
+}  // namespace
+
+void sweep_progress_line(const sim::SweepProgress& p, const std::string& prefix) {
   const double rate = p.elapsed_s > 0 ? p.done / p.elapsed_s : 0;
   const double eta = rate > 0 ? (p.pending - p.done) / rate : 0;
-  std::string line = "[" + std::to_string(p.done) + "/" + std::to_string(p.pending) + "] " +
+  std::string line = prefix + "[" + std::to_string(p.done) + "/" + std::to_string(p.pending) + "] " +
                      std::to_string(p.pending ? 100 * p.done / p.pending : 100) + "% ";
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.2f runs/s ETA %s", rate, clock_text(eta).c_str());
@@ -65,6 +66,13 @@ void progress_line(const sim::SweepProgress& p) {
   if (p.done == p.pending) std::fprintf(stderr, "\r%100s\r", "");
   std::fflush(stderr);
 }
+
+const std::atomic<bool>* cancel_on_signals() {
+  install_handlers();
+  return &g_cancel;
+}
+
+namespace {
 
 struct SweepCliOptions {
   std::string file, out, shard;
@@ -102,9 +110,10 @@ int run_sweep_command(const SweepCliOptions& o) {
   so.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(cores);
   so.shard = shard;
   so.resume = o.resume;
-  so.cancel = &g_cancel;
-  if (!o.quiet && isatty(fileno(stderr))) so.progress = progress_line;
-  install_handlers();
+  so.cancel = cancel_on_signals();
+  if (!o.quiet && isatty(fileno(stderr))) {
+    so.progress = [](const sim::SweepProgress& p) { sweep_progress_line(p, ""); };
+  }
   auto r = sim::run_sweep(*plan, so);
   if (!r) return fail("sweep", r.error());
 

@@ -3,12 +3,24 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <atomic>
 #include <functional>
+#include <string>
+
+#include "trajsim/campaign/parallel_sweep.hpp"
 
 namespace trajsim::cli {
 
 /// Exit status of a sweep stopped by SIGINT or SIGTERM (128 + SIGINT, for both).
 inline constexpr int kExitInterrupted = 130;
+
+/// Installs the handlers of SIGINT and SIGTERM (the first asks for a clean stop, a second
+/// kills at once) and returns the flag the first one sets.
+const std::atomic<bool>* cancel_on_signals();
+
+/// The progress line of a sweep on stderr, rewritten in place; cleared when the last run is
+/// done. `prefix` goes in front ("round 3 ").
+void sweep_progress_line(const sim::SweepProgress& p, const std::string& prefix);
 
 /// Adds the `sweep` subcommand; returns the function that runs it.
 std::function<int()> add_sweep_command(CLI::App& app);

@@ -52,6 +52,7 @@ trajsim_sim_test(campaign run_scenario_test LIBS trajsim::campaign LABEL physics
 trajsim_sim_test(campaign residual_test LIBS trajsim::campaign LABEL unit)
 trajsim_sim_test(campaign compare_test LIBS trajsim::campaign LABEL physics)
 trajsim_sim_test(campaign parallel_sweep_test LIBS trajsim::campaign LABEL physics)
+trajsim_sim_test(campaign tune_test LIBS trajsim::campaign LABEL physics)
 # the optimizer only (no simulation): the Pareto rows against the scenario's own plan
 trajsim_sim_test(campaign pareto_test LIBS trajsim::campaign LABEL unit)
 
@@ -71,7 +72,7 @@ trajsim_sim_test(render report_test LIBS trajsim::render trajsim::campaign LABEL
 if(TRAJSIM_SANITIZE)
   set_target_properties(renderer_test video_test render_run_test plots_test report_test PROPERTIES EXCLUDE_FROM_ALL ON)
   set_target_properties(modal_test oscillator_test compliance_test run_scenario_test compare_test parallel_sweep_test
-                        PROPERTIES EXCLUDE_FROM_ALL ON)
+                        tune_test PROPERTIES EXCLUDE_FROM_ALL ON)
 endif()
 
 # the HDF5 test reads run.h5 through the C API too
