@@ -23,7 +23,7 @@ struct TuneCliOptions {
   std::string scenario, out, amax = "0.25:2", jmax = "0.25:4", robust;
   std::vector<std::string> profiles;
   int jobs = 0;
-  bool quiet = false;
+  bool quiet = false, keep_runs = false;
 };
 
 int run_tune_command(const TuneCliOptions& o) {
@@ -42,6 +42,7 @@ int run_tune_command(const TuneCliOptions& o) {
     to.robust = *r;
   }
   to.profiles = o.profiles;
+  to.keep_runs = o.keep_runs;
   to.out_dir = o.out.empty() ? (fs::path("output") / (s->name + "_tune")).string() : o.out;
   to.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   to.cancel = cancel_on_signals();
@@ -102,7 +103,8 @@ std::function<int()> add_tune_command(CLI::App& app) {
       "--robust KEY=LO:HI[:N] judges each point on its worst case over N values of KEY (default 3).\n"
       "Writes DIR/history.csv (every point), DIR/pareto.csv (move vs settling time), DIR/tune.{md,json}\n"
       "(each candidate's best, the best against the best unshaped), DIR/best.yaml (the scenario with the\n"
-      "best profile: `trajsim run DIR/best.yaml`), and each round's sweep in DIR/rounds/NN/.\n"
+      "best profile: `trajsim run DIR/best.yaml`), and each round's sweep in DIR/rounds/NN/ (every run's\n"
+      "summary.json; run.h5 only for each candidate's best point unless --keep-runs).\n"
       "Default candidates: ";
   footer += profiles.str();
   footer +=
@@ -116,6 +118,7 @@ std::function<int()> add_tune_command(CLI::App& app) {
   cmd->add_option("--robust", o->robust, "KEY=LO:HI[:N]: minimize the worst case over N values of KEY");
   cmd->add_option("--jobs,-j", o->jobs, "worker threads (default: the number of CPUs)")->check(CLI::PositiveNumber);
   cmd->add_option("--out", o->out, "output directory (default output/<scenario>_tune)");
+  cmd->add_flag("--keep-runs", o->keep_runs, "keep every run's run.h5 (default: each candidate's best only)");
   cmd->add_flag("--quiet,-q", o->quiet, "no progress on stderr");
   return [o] { return run_tune_command(*o); };
 }

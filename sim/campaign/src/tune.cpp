@@ -182,6 +182,8 @@ Result<TuneOutcome> run_tune(const Scenario& s, const TuneOptions& options) {
   // the candidates
   TuneOutcome out;
   out.scenario = s.name;
+  out.amax_box = options.amax;
+  out.jmax_box = options.jmax;
   const bool defaults = options.profiles.empty();
   const std::vector<std::string> names = defaults ? default_tune_profiles() : options.profiles;
   std::vector<Candidate> cands;
@@ -238,6 +240,10 @@ Result<TuneOutcome> run_tune(const Scenario& s, const TuneOptions& options) {
       out.interrupted = true;
       return out;
     }
+    out.probe_profile = r->summary.profile;
+    if (r->summary.ok && r->summary.settling.settled && r->summary.settling.time) {
+      out.probe_cycle = r->summary.duration + *r->summary.settling.time;
+    }
     const auto& m = r->summary.model;
     if (m && m->closed_loop && m->closed_loop->dominant_natural_frequency && m->closed_loop->dominant_damping_ratio) {
       out.design = TuneDesign{*m->closed_loop->dominant_natural_frequency, *m->closed_loop->dominant_damping_ratio};
@@ -278,6 +284,23 @@ Result<TuneOutcome> run_tune(const Scenario& s, const TuneOptions& options) {
   const std::size_t cases = options.robust ? options.robust->values.size() : 1;
 
   std::map<Key, std::size_t> seen;
+  std::vector<std::size_t> candidate_of;  // per point
+  std::vector<bool> has_h5;               // per point: its runs' run.h5 are still on disk
+  // run.h5 (~8 MB at 8 kHz) is kept for each candidate's best point so far only: a point
+  // that is not its candidate's best never becomes it again (bests only improve)
+  auto prune = [&] {
+    if (options.keep_runs) return;
+    std::vector<std::optional<std::size_t>> best(cands.size());
+    for (const auto& p : out.history) {
+      auto& b = best[candidate_of[p.index]];
+      if (!b || tune_better(p, out.history[*b])) b = p.index;
+    }
+    for (const auto& p : out.history) {
+      if (!has_h5[p.index] || best[candidate_of[p.index]] == p.index) continue;
+      for (const auto& r : p.runs) fs::remove(fs::path(options.out_dir) / r / "run.h5", ec);
+      has_h5[p.index] = false;
+    }
+  };
   // runs the new points of a round (those not seen), appends them to the history; false: interrupted
   auto run_round = [&](const std::vector<std::pair<std::size_t, std::array<double, 2>>>& wanted) -> Result<bool> {
     SweepPlan plan;
@@ -292,6 +315,8 @@ Result<TuneOutcome> run_tune(const Scenario& s, const TuneOptions& options) {
       const Key k = key_of(c, x);
       if (seen.count(k)) continue;
       seen[k] = out.history.size();
+      candidate_of.push_back(c);
+      has_h5.push_back(true);
       TunePoint p;
       p.index = out.history.size();
       p.round = out.rounds;
@@ -356,6 +381,7 @@ Result<TuneOutcome> run_tune(const Scenario& s, const TuneOptions& options) {
         p.cycle_time = cycle;
       }
     }
+    prune();
     ++out.rounds;
     return true;
   };
@@ -662,8 +688,21 @@ std::string tune_pareto_csv(const TuneOutcome& t) {
 }
 
 std::string tune_markdown(const TuneOutcome& t) {
+  // a factor, marked when it lies on its box's edge (the box may be too small)
+  auto factor = [](double k, const TuneRange& box) {
+    std::string s = fixed(k, 4);
+    if (!box.fixed() && (std::abs(std::log(k / box.lo)) < 1e-9 || std::abs(std::log(k / box.hi)) < 1e-9)) {
+      s += " (edge)";
+    }
+    return s;
+  };
+  auto jerk = [](const std::string& profile) { return profile.rfind("scurve", 0) == 0; };
   std::ostringstream os;
   os << "# Tune: " << t.scenario << "\n\n";
+  os << "The box: k_a (amax) in [" << num(t.amax_box.lo) << ", " << num(t.amax_box.hi)
+     << "], k_j (the S-curve's jmax) in [" << num(t.jmax_box.lo) << ", " << num(t.jmax_box.hi)
+     << "] times the scenario's limits; \"(edge)\": the best "
+     << "point lies on the box's edge, and a wider box may do better.\n";
   if (t.design) {
     os << "Shapers designed on the dominant closed-loop mode of the scenario as given: "
        << fixed(t.design->natural_frequency, 4) << " Hz natural, zeta " << fixed(t.design->damping_ratio, 4) << ".\n";
@@ -677,9 +716,9 @@ std::string tune_markdown(const TuneOutcome& t) {
     const TunePoint& p = t.history[t.best[c]];
     std::size_t n = 0;
     for (const auto& q : t.history) n += q.profile == t.profiles[c];
-    const bool jerk = t.profiles[c].rfind("scurve", 0) == 0;
-    os << "| " << t.profiles[c] << (t.best[c] == t.overall ? " **(best)**" : "") << " | " << fixed(p.amax_scale, 4)
-       << " | " << (jerk ? fixed(p.jmax_scale, 4) : "-") << " | " << fixed(p.move_time, 4) << " | ";
+    os << "| " << t.profiles[c] << (t.best[c] == t.overall ? " **(best)**" : "") << " | "
+       << factor(p.amax_scale, t.amax_box) << " | " << (jerk(p.profile) ? factor(p.jmax_scale, t.jmax_box) : "-")
+       << " | " << fixed(p.move_time, 4) << " | ";
     if (!p.feasible) {
       os << "infeasible (saturated " << fixed(p.saturated_time, 4) << " s) | - | ";
     } else if (!p.settled) {
@@ -693,6 +732,8 @@ std::string tune_markdown(const TuneOutcome& t) {
   os << "\nBest: " << w.profile;
   if (w.cycle_time) os << ", cycle " << fixed(*w.cycle_time, 4) << " s";
   os << " (best.yaml).";
+  os << " The scenario as given (" << t.probe_profile << ", its own limits): "
+     << (t.probe_cycle ? "cycle " + fixed(*t.probe_cycle, 4) + " s." : std::string("never settles."));
   if (auto b = best_unshaped(t); b && *b != t.overall && w.cycle_time && t.history[*b].cycle_time) {
     const double cb = *t.history[*b].cycle_time;
     os << " The best unshaped, " << t.history[*b].profile << ", cycles in " << fixed(cb, 4) << " s: the best is "
@@ -702,9 +743,9 @@ std::string tune_markdown(const TuneOutcome& t) {
         "cycle [s] |\n|---:|---|---:|---:|---:|---:|---:|\n";
   for (std::size_t i : t.pareto) {
     const auto& p = t.history[i];
-    os << "| " << p.index << " | " << p.profile << " | " << fixed(p.amax_scale, 4) << " | " << fixed(p.jmax_scale, 4)
-       << " | " << fixed(p.move_time, 4) << " | " << fixed(*p.settling_time, 4) << " | " << fixed(*p.cycle_time, 4)
-       << " |\n";
+    os << "| " << p.index << " | " << p.profile << " | " << fixed(p.amax_scale, 4) << " | "
+       << (jerk(p.profile) ? fixed(p.jmax_scale, 4) : "-") << " | " << fixed(p.move_time, 4) << " | "
+       << fixed(*p.settling_time, 4) << " | " << fixed(*p.cycle_time, 4) << " |\n";
   }
   return os.str();
 }
@@ -716,6 +757,9 @@ std::string tune_json(const TuneOutcome& t) {
                                         {"damping_ratio", t.design->damping_ratio}}
                          : ordered_json(nullptr);
   j["profiles"] = t.profiles;
+  j["box"] = {{"amax_scale", {t.amax_box.lo, t.amax_box.hi}}, {"jmax_scale", {t.jmax_box.lo, t.jmax_box.hi}}};
+  j["as_given"] = {{"profile", t.probe_profile},
+                   {"cycle_time", t.probe_cycle ? ordered_json(*t.probe_cycle) : ordered_json(nullptr)}};
   j["runs"] = t.runs;
   j["rounds"] = t.rounds;
   j["best"] = ordered_json::object();

@@ -167,6 +167,19 @@ TEST_F(TuneOscillator, BestYamlRerunsToTheSameCycle) {
   EXPECT_EQ(r->summary.profile, w.profile);
 }
 
+TEST_F(TuneOscillator, KeepsRunH5ForEachCandidatesBestOnly) {
+  std::size_t h5 = 0, summaries = 0;
+  for (const auto& e : fs::recursive_directory_iterator(dir("oscillator") / "rounds")) {
+    h5 += e.path().filename() == "run.h5";
+    summaries += e.path().filename() == "summary.json";
+  }
+  EXPECT_EQ(summaries, result_->history.size());
+  EXPECT_EQ(h5, result_->profiles.size());
+  for (std::size_t b : result_->best) {
+    for (const auto& r : result_->history[b].runs) EXPECT_TRUE(fs::exists(dir("oscillator") / r / "run.h5")) << r;
+  }
+}
+
 TEST_F(TuneOscillator, OneAndTwoWorkersWriteTheSameBytes) {
   const fs::path one = temp("one_job");
   auto r = run_tune(oscillator(), oscillator_options(one, 1));

@@ -85,6 +85,8 @@ struct TuneOptions {
   TuneRange jmax{0.25, 4.0};          //!< k_j (S-curve)
   std::optional<TuneRobust> robust;
   int jobs = 1;
+  /// Keep every run's run.h5; else only each candidate's best point's (summary.json always).
+  bool keep_runs = false;
   const std::atomic<bool>* cancel = nullptr;
   /// Called after each run: the round, its progress, and the runs of earlier rounds.
   std::function<void(int round, const SweepProgress&, std::size_t runs_before)> progress;
@@ -123,6 +125,9 @@ struct TuneOutcome {
   std::string scenario;               //!< its name
   std::optional<TuneDesign> design;   //!< unset: a rigid robot (no shaped candidates)
   std::vector<std::string> profiles;  //!< the candidates searched
+  TuneRange amax_box, jmax_box;       //!< the boxes searched (options.amax, options.jmax)
+  std::string probe_profile;          //!< the scenario as given (probe/): its profile
+  std::optional<double> probe_cycle;  //!< and its cycle time [s]; unset: it never settled
   std::vector<TunePoint> history;     //!< every point, by index
   std::vector<std::size_t> best;      //!< per candidate (profiles order), its best point's index
   std::size_t overall = 0;            //!< the best point of all
@@ -136,7 +141,9 @@ struct TuneOutcome {
 
 /// Runs the search on a point-to-point scenario and writes, in out_dir:
 ///   probe/                  the scenario as given (run.h5, summary.json): the shaper design
-///   rounds/NN/              each round's sweep (plan.json, runs/, sweep.{csv,json,md})
+///   rounds/NN/              each round's sweep (plan.json, runs/, sweep.{csv,json,md}); each run
+///                           keeps summary.json, and run.h5 only for its candidate's best point
+///                           (every run's with keep_runs)
 ///   history.csv             one row per point, by index
 ///   pareto.csv              the Pareto set of (move time, settling time)
 ///   tune.md, tune.json      per candidate its best; the best of all against the best unshaped
