@@ -44,6 +44,12 @@ if(TARGET trajsim_sim)
                              TRAJSIM_DEFAULT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_include_directories(merge_command_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   add_dependencies(merge_command_test trajsim)
+  # tune: the oscillator's known optimum, bad input
+  trajsim_add_test(tune_command_test SOURCES tune_command_test.cpp LABEL cli)
+  target_compile_definitions(tune_command_test PRIVATE TRAJSIM_BIN="$<TARGET_FILE:trajsim>"
+                             TRAJSIM_DEFAULT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_include_directories(tune_command_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  add_dependencies(tune_command_test trajsim)
   # SIGKILL in the middle of a run: no truncated file under a final name
   trajsim_add_test(kill_test SOURCES kill_test.cpp LABEL cli)
   target_compile_definitions(kill_test PRIVATE TRAJSIM_BIN="$<TARGET_FILE:trajsim>"
