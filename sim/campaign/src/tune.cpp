@@ -452,6 +452,13 @@ Result<TuneOutcome> run_tune(const Scenario& s, const TuneOptions& options) {
       }
     }
   }
+  // and the scenario's own limits (k = 1), when inside the box: the tuner never reports a
+  // candidate worse than it is at the limits it was given
+  for (std::size_t c = 0; c < cands.size(); ++c) {
+    if (cands[c].factors.empty()) continue;
+    const std::array<double, 2> one{0.0, cands[c].jerk ? 0.0 : lo[1]};
+    if (clamp(one) == one) seeds.emplace_back(c, one);
+  }
   auto round0 = grid;
   round0.insert(round0.end(), seeds.begin(), seeds.end());
   auto r0 = run_round(round0);

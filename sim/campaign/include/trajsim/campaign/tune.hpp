@@ -29,7 +29,8 @@
 // factor is free) and its seeds: on a compliant robot, the factors at which a joint's
 // acceleration time vmax / amax (k_a) or jerk time amax / jmax (k_j, the S-curve) is 1 ..
 // kSeedPeriods damped periods of the design mode, the zeros of an undamped mode's residual,
-// which a grid coarser than the residual's oscillation would step over. Each candidate's
+// which a grid coarser than the residual's oscillation would step over; and the scenario's
+// own limits (k_a = k_j = 1) when the box holds them. Each candidate's
 // best grid local minima and seeds (at most kStarts, best first) start a compass search: each round runs the 2d points at
 // +-h along each axis around every active centre; a better point becomes the centre, else h
 // halves; a search ends when h < kMinStep (log units) or after kMaxRounds rounds. Every round
