@@ -23,15 +23,8 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::ordered_json;
 
-// shortest text that reads back as the same double
-std::string num(double v) {
-  char buf[32];
-  for (int p = 6; p <= 17; ++p) {
-    std::snprintf(buf, sizeof buf, "%.*g", p, v);
-    if (std::strtod(buf, nullptr) == v) break;
-  }
-  return buf;
-}
+// the shortest of %.15g / %.17g that reads back as the same double
+std::string num(double v) { return format_number(v); }
 
 std::string list_text(const std::vector<double>& v) {
   std::string s = "[";
