@@ -581,6 +581,7 @@ Result<TuneOutcome> run_tune(const Scenario& s, const TuneOptions& options) {
   if (!tuned) return Error{"tune: the best point's scenario: " + tuned.error().message};
   YAML::Node root = YAML::Load(tuned->text);
   root["name"] = s.name + "_tuned";
+  root.remove("checks");  // they judged the scenario's own profiles, not the tuned one
   root["robot"] = fs::relative(fs::absolute(s.robot), fs::absolute(options.out_dir)).string();
   YAML::Emitter em;
   em << root;
