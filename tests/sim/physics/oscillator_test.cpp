@@ -44,6 +44,7 @@
 #include "trajsim/physics/controller.hpp"
 #include "trajsim/metrics/metrics.hpp"
 #include "trajsim/campaign/residual.hpp"
+#include "trajsim/planners/bspline5_optimizer.hpp"
 #include "trajsim/campaign/run_scenario.hpp"
 #include "trajsim/physics/runner.hpp"
 
@@ -179,10 +180,10 @@ struct Simulation {
   double frequency = 0;  // linearised natural frequency [Hz]
 };
 
-Simulation simulate(const Scenario& s, const std::string& profile) {
+// the scenario's oscillator tracking `traj` (the scenario's own profile block is not used)
+Simulation simulate(const Scenario& s, planners::JointTrajectory traj) {
   const Robot robot = Robot::load(s.robot).value();
   const Robot plant = apply_compliance(robot, s.compliance, s.start, s.name).value();
-  auto traj = plan_scenario(s, robot, profile).value();
   auto controller = make_controller(s.controller, plant).value();
   RestPose goal(plant);
   EXPECT_FALSE(goal.set(s.goal));
@@ -205,6 +206,10 @@ Simulation simulate(const Scenario& s, const std::string& profile) {
   EXPECT_TRUE(out.ok) << out.error;
   return {traj, std::move(tool.t), std::move(tool.x), metrics.finish(),
           vibration_modes(plant, s.goal, Motors::locked).value().frequencies.at(0)};
+}
+
+Simulation simulate(const Scenario& s, const std::string& profile) {
+  return simulate(s, plan_scenario(s, Robot::load(s.robot).value(), profile).value());
 }
 
 // least squares on the hold window: d(s) = e^(-sigma s) (A cos(w_d s) + B sin(w_d s)), s = t - T;
@@ -479,6 +484,51 @@ TEST(OscillatorTest, TheTunedSCurveIsATrapezoidShapedByABoxOfItsJerkTime) {
     worst = std::max(worst, err);
   }
   RecordProperty("tuned_scurve_worst_error_percent", std::to_string(worst * 100));
+}
+
+TEST(OscillatorTest, TheBSpline5ResidualCurveMatchesSimulation) {
+  // The bspline5 (the paper's jerk-continuous quintic B-spline, planners/bspline5_optimizer.hpp)
+  // on the move of the S-curve curve above: 0 -> 3.3 m through its midpoint, vmax 1.13, amax 1,
+  // jmax 2, the default weights (W_T 1, W_J 1e-3). Its acceleration is a cubic per span, so the
+  // phase-by-phase Duhamel solution (linear phases) does not apply; the transform (exact for any
+  // piecewise polynomial) is checked against the simulated oscillator, the 2% of the tests above
+  // with their floor (a tenth of the trapezoid envelope 4 amax / w^2), at f = 0.25 .. 4 Hz. The
+  // curve is printed as a percent of the trapezoid envelope 4 amax / w^2 (the bound of any
+  // move with an acceleration step of amax; the trapezoid at the same limits reaches it where
+  // its sines are 1): the B-spline's smoothness is a low-pass, under 0.5% of it from 1.25 Hz
+  // (T = 7.30 s: f T >= 9), 0.04% at 4 Hz.
+  planners::Limits lim;
+  lim.vmax = 1.13;
+  lim.amax = kAmax;
+  lim.jmax = 2.0;
+  auto opt = planners::optimize_bspline5({{0.0}, {1.65}, {3.3}}, {lim}, planners::TimeJerkWeights{});
+  ASSERT_TRUE(opt) << opt.error().message;
+  const planners::JointTrajectory spline = opt->trajectory;
+  Scenario s = load_scenario(source_dir() + "/scenarios/validation/oscillator.yaml").value();
+  s.profile.vmax = {1.13};
+  s.profile.amax = {kAmax};
+  s.goal = {3.3};
+  const auto trap = plan_scenario(s, Robot::load(s.robot).value(), "trapezoidal").value();
+  std::printf("bspline5: T = %.4f s (trapezoid %.4f s)\n%6s %15s %13s %8s %16s\n", spline.duration(), trap.duration(),
+              "f[Hz]", "R_transform[mm]", "R_sim[mm]", "err[%]", "of envelope [%]");
+  double worst = 0;
+  for (int k = 1; k <= 16; ++k) {
+    const double f = 0.25 * k, w = 2 * pi * f;
+    s.compliance.frequency_hz = f;
+    s.compliance.damping_ratio = 0.0;
+    s.hold = 4 / f;
+    const Simulation sim = simulate(s, spline);
+    const double r_transform = residual_amplitude(spline.axis(0), f, 0.0);
+    const double r_sim = fitted_amplitude(sim, s.goal[0], w, 0.0);
+    const double envelope = 4 * kAmax / (w * w);
+    const double err = std::abs(r_sim - r_transform) / std::max(r_transform, kZeroFloor * envelope);
+    EXPECT_LE(err, kResidualTol) << "f " << f << ": transform " << r_transform << " m, simulated " << r_sim << " m";
+    worst = std::max(worst, err);
+    std::printf("%6.2f %15.6e %13.6e %8.4f %16.4f\n", f, r_transform * 1e3, r_sim * 1e3, err * 100,
+                100 * r_transform / envelope);
+  }
+  std::printf("worst error %.4f %%\n", worst * 100);
+  RecordProperty("bspline5_curve_worst_error_percent", std::to_string(worst * 100));
 }
 
 TEST(OscillatorTest, TheShippedScenarioRunsEndToEndWithItsStatedResiduals) {
