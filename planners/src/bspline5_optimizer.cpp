@@ -268,6 +268,50 @@ Result<Problem> make_problem(const std::vector<std::vector<double>>& points, con
   return p;
 }
 
+// the lower bounds of the intervals: the fastest joint's velocity limit, and the floor
+std::vector<double> lower_bounds(const Problem& p, double min_interval) {
+  std::vector<double> lower(p.intervals());
+  for (size_t i = 0; i < lower.size(); ++i) {
+    double w = 0;
+    for (size_t j = 0; j < p.joints(); ++j) {
+      const auto r = static_cast<Eigen::Index>(i), c = static_cast<Eigen::Index>(j);
+      if (std::isfinite(p.limit[0][j])) w = std::max(w, std::abs(p.points(r + 1, c) - p.points(r, c)) / p.limit[0][j]);
+    }
+    lower[i] = std::max(w, min_interval);
+  }
+  return lower;
+}
+
+// the lower bounds scaled uniformly until the tightest limit is just met; unset when no
+// scaling does
+std::optional<std::vector<double>> feasible_start(const Problem& p, std::vector<double> h, int& solves) {
+  for (int it = 0; it < kMaxScalings; ++it) {
+    const double f = scaling_needed(p, h, solves);
+    if (f <= 1) return h;
+    for (double& x : h) x *= f * (1 + 1e-12);
+  }
+  return std::nullopt;
+}
+
+// the optimum's report at intervals h (its objective is the caller's)
+BSpline5Optimum make_optimum(const Problem& p, const std::vector<double>& h, int solves, int evaluations,
+                             const std::string& status, std::chrono::steady_clock::time_point clock_start) {
+  BSpline5 spline = detail::solve_bspline5(times_of(h), p.points, p.start, p.end);
+  JointTrajectory traj = spline.to_trajectory();
+  BSpline5Optimum out{.spline = spline, .trajectory = traj};
+  out.intervals = h;
+  out.times = times_of(h);
+  out.execution_time = out.times.back();
+  out.jerk_integral = spline.jerk_squared_integral();
+  for (const auto& axis : traj.axes()) out.peaks.push_back(axis.peaks());
+  out.bounds = spline.control_bounds();
+  out.iterations = evaluations;
+  out.spline_solves = solves + 1;
+  out.status = status;
+  out.solve_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
+  return out;
+}
+
 }  // namespace
 
 Result<BSpline5Optimum> optimize_bspline5(const std::vector<std::vector<double>>& points,
@@ -279,32 +323,12 @@ Result<BSpline5Optimum> optimize_bspline5(const std::vector<std::vector<double>>
   const Problem& p = *problem;
   const size_t n = p.intervals();
 
-  // lower bounds: the interval at the fastest joint's velocity limit, and the floor
-  std::vector<double> lower(n);
-  for (size_t i = 0; i < n; ++i) {
-    double w = 0;
-    for (size_t j = 0; j < p.joints(); ++j) {
-      const auto r = static_cast<Eigen::Index>(i), c = static_cast<Eigen::Index>(j);
-      if (std::isfinite(p.limit[0][j])) w = std::max(w, std::abs(p.points(r + 1, c) - p.points(r, c)) / p.limit[0][j]);
-    }
-    lower[i] = std::max(w, options.min_interval);
-  }
-
-  // start: the lower bounds scaled uniformly until the tightest limit is just met
+  const std::vector<double> lower = lower_bounds(p, options.min_interval);
   int solves = 0;
-  std::vector<double> h0 = lower;
-  bool feasible = false;
-  for (int it = 0; it < kMaxScalings && !feasible; ++it) {
-    const double f = scaling_needed(p, h0, solves);
-    if (f <= 1) {
-      feasible = true;
-      break;
-    }
-    for (double& x : h0) x *= f * (1 + 1e-12);
-  }
-  if (!feasible) {
+  auto start = feasible_start(p, lower, solves);
+  if (!start)
     return Error{"ends: no uniform time scaling of the via points meets the limits with these end derivatives"};
-  }
+  const std::vector<double> h0 = *start;
 
   // SLSQP runs on x = h / h_start, restarted from its result while that still improves
   // the objective: with finite-difference gradients its quasi-Newton model can stall in a
@@ -352,23 +376,231 @@ Result<BSpline5Optimum> optimize_bspline5(const std::vector<std::vector<double>>
     if (!(f_best < f_start * (1 - options.relative_tolerance))) break;
   }
 
-  BSpline5 spline = detail::solve_bspline5(times_of(h), p.points, p.start, p.end);
+  auto out = make_optimum(p, h, solves, evaluations, status, clock_start);
+  out.objective = weights.time * out.execution_time;
+  for (double v : out.jerk_integral) out.objective += weights.jerk * v;
+  return out;
+}
+
+namespace {
+
+// The max-jerk problem's view: x = (h / h_start, s / s_start), s the epigraph variable of the
+// largest |interior jerk control point|; constraints (d / s)^2 - 1 <= 0 per jerk control point,
+// then the limits' (evaluate); sum h = T apart (sum_constraint_cb).
+struct MaxJerkEvaluator {
+  const Problem* problem = nullptr;
+  std::vector<double> scale;  // n + 1
+  int solves = 0, evaluations = 0;
+  std::vector<double> x_last;
+  std::vector<double> constraints;  // the jerk bounds', then the limits'
+  bool have_gradient = false;
+  std::vector<std::vector<double>> grad;  // constraints x (n + 1)
+
+  size_t n() const { return scale.size() - 1; }
+  std::vector<double> h_of(const std::vector<double>& x) const {
+    std::vector<double> h(n());
+    for (size_t i = 0; i < n(); ++i) h[i] = x[i] * scale[i];
+    return h;
+  }
+  // the interior jerk control points, and the limits' constraint values, at h
+  std::pair<std::vector<double>, std::vector<double>> raw(const std::vector<double>& h) {
+    ++solves;
+    const BSpline5 s = detail::solve_bspline5(times_of(h), problem->points, problem->start, problem->end);
+    const Eigen::MatrixXd d = s.derivative_control_points(3);
+    std::vector<double> jerk;
+    for (Eigen::Index j = 0; j < d.cols(); ++j) {
+      for (Eigen::Index i = 1; i + 1 < d.rows(); ++i) jerk.push_back(d(i, j));
+    }
+    return {jerk, evaluate(*problem, h, solves).constraints};
+  }
+  void at(const std::vector<double>& x, bool gradient) {
+    const double s = x[n()] * scale[n()];
+    if (x != x_last) {
+      x_last = x;
+      have_gradient = false;
+      const auto [jerk, limits] = raw(h_of(x));
+      constraints.clear();
+      for (double d : jerk) constraints.push_back((d / s) * (d / s) - 1);
+      constraints.insert(constraints.end(), limits.begin(), limits.end());
+    }
+    if (gradient && !have_gradient) {
+      // central differences in h (one pair of solves per interval); analytic in s
+      std::vector<double> h = h_of(x);
+      const auto [jerk, limits] = raw(h);
+      grad.assign(constraints.size(), std::vector<double>(n() + 1, 0.0));
+      for (size_t k = 0; k < n(); ++k) {
+        const double hk = h[k], step = kFdStep * hk;
+        h[k] = hk + step;
+        const auto up = raw(h);
+        h[k] = hk - step;
+        const auto down = raw(h);
+        h[k] = hk;
+        const double f = scale[k] / (2 * step);
+        for (size_t i = 0; i < jerk.size(); ++i) {
+          grad[i][k] = 2 * jerk[i] / (s * s) * (up.first[i] - down.first[i]) * f;
+        }
+        for (size_t i = 0; i < limits.size(); ++i) grad[jerk.size() + i][k] = (up.second[i] - down.second[i]) * f;
+      }
+      for (size_t i = 0; i < jerk.size(); ++i) grad[i][n()] = -2 * jerk[i] * jerk[i] / (s * s * s) * scale[n()];
+      have_gradient = true;
+    }
+  }
+};
+
+double max_jerk_objective_cb(const std::vector<double>& x, std::vector<double>& grad, void* data) {
+  auto* ev = static_cast<MaxJerkEvaluator*>(data);
+  ++ev->evaluations;
+  if (!grad.empty()) {
+    std::fill(grad.begin(), grad.end(), 0.0);
+    grad.back() = 1;
+  }
+  return x.back();
+}
+
+void max_jerk_constraints_cb(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
+  auto* ev = static_cast<MaxJerkEvaluator*>(data);
+  ev->at(std::vector<double>(x, x + n), grad != nullptr);
+  for (unsigned i = 0; i < m; ++i) {
+    result[i] = ev->constraints[i];
+    if (grad != nullptr) {
+      for (unsigned k = 0; k < n; ++k) grad[i * n + k] = ev->grad[i][k];
+    }
+  }
+}
+
+// sum h = T, relative: (sum_i x_i h_start_i - T) / T
+struct SumData {
+  std::vector<double> scale;  // n + 1 (the last, s's, is not summed)
+  double total = 0;
+};
+
+double sum_constraint_cb(const std::vector<double>& x, std::vector<double>& grad, void* data) {
+  const auto* d = static_cast<const SumData*>(data);
+  double sum = 0;
+  for (size_t i = 0; i + 1 < x.size(); ++i) sum += x[i] * d->scale[i];
+  if (!grad.empty()) {
+    for (size_t i = 0; i + 1 < x.size(); ++i) grad[i] = d->scale[i] / d->total;
+    grad.back() = 0;
+  }
+  return (sum - d->total) / d->total;
+}
+
+// the largest |interior jerk control point| at h
+double jerk_bound(const Problem& p, const std::vector<double>& h, int& solves) {
   ++solves;
-  JointTrajectory traj = spline.to_trajectory();
-  BSpline5Optimum out{.spline = spline, .trajectory = traj};
-  out.intervals = h;
-  out.times = times_of(h);
-  out.execution_time = out.times.back();
-  out.jerk_integral = spline.jerk_squared_integral();
-  double jerk_sum = 0;
-  for (double v : out.jerk_integral) jerk_sum += v;
-  out.objective = weights.time * out.execution_time + weights.jerk * jerk_sum;
-  for (const auto& axis : traj.axes()) out.peaks.push_back(axis.peaks());
-  out.bounds = spline.control_bounds();
-  out.iterations = evaluations;
-  out.spline_solves = solves;
-  out.status = status;
-  out.solve_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - clock_start).count();
+  const BSpline5 s = detail::solve_bspline5(times_of(h), p.points, p.start, p.end);
+  const Eigen::MatrixXd d = s.derivative_control_points(3);
+  double m = 0;
+  for (Eigen::Index j = 0; j < d.cols(); ++j) {
+    for (Eigen::Index i = 1; i + 1 < d.rows(); ++i) m = std::max(m, std::abs(d(i, j)));
+  }
+  return m;
+}
+
+}  // namespace
+
+Result<BSpline5Optimum> optimize_bspline5_max_jerk(const std::vector<std::vector<double>>& points,
+                                                   const std::vector<Limits>& limits, double execution_time,
+                                                   const BSpline5OptimizerOptions& options,
+                                                   const std::vector<double>& start) {
+  const auto clock_start = std::chrono::steady_clock::now();
+  auto problem = make_problem(points, limits, TimeJerkWeights{1, 0}, options);
+  if (!problem) return problem.error();
+  const Problem& p = *problem;
+  if (!(std::isfinite(execution_time) && execution_time > 0)) {
+    return invalid("execution_time", execution_time, "must be a positive finite number");
+  }
+  const size_t n = p.intervals();
+  const std::vector<double> lower = lower_bounds(p, options.min_interval);
+  // the start: the least-time intervals (optimize_bspline5 without a jerk weight) stretched
+  // onto T, which shrinks every derivative's control points, so the limits still hold; or the
+  // given start onto T, when it keeps the limits and bounds the jerk lower
+  auto fastest = optimize_bspline5(points, limits, TimeJerkWeights{1, 0}, options);
+  if (!fastest) return fastest.error();
+  int solves = fastest->spline_solves;
+  std::optional<std::vector<double>> h_start;
+  // (a T equal to the least time to 1e-8 is accepted: shrinking by that raises the jerk by 3e-8,
+  // within the limits' 1e-7 margin)
+  if (fastest->execution_time <= execution_time * (1 + 1e-8)) {
+    h_start = fastest->intervals;
+    for (double& x : *h_start) x *= execution_time / fastest->execution_time;
+  }
+  if (!start.empty()) {
+    if (start.size() != n)
+      return Error{"start: " + std::to_string(start.size()) + " intervals for " + std::to_string(n)};
+    std::vector<double> g = start;
+    double sum = 0;
+    for (double x : g) {
+      if (!(std::isfinite(x) && x > 0)) return invalid("start interval", x, "must be a positive finite number");
+      sum += x;
+    }
+    for (double& x : g) x *= execution_time / sum;
+    if (evaluate(p, g, solves).worst <= kFeasibleTol &&
+        (!h_start || jerk_bound(p, g, solves) < jerk_bound(p, *h_start, solves))) {
+      h_start = g;
+    }
+  }
+  if (!h_start) {
+    return invalid("execution_time", execution_time,
+                   "below the least time the limits allow through these via points (" +
+                       format_number(fastest->execution_time) + " s)");
+  }
+  std::vector<double> h = *h_start;
+
+  // SLSQP on x = (h / h_start, s / s_start), restarted from its result while that improves
+  std::string status;
+  int evaluations = 0;
+  double best_s = jerk_bound(p, h, solves);
+  for (int run = 0; run < kMaxRuns && evaluations < options.max_evaluations; ++run) {
+    MaxJerkEvaluator ev;
+    ev.problem = &p;
+    ev.scale = h;
+    ev.scale.push_back(std::max(best_s, 1e-300));
+    ev.solves = solves;
+    std::vector<double> lb(n + 1, 0.0), x(n + 1, 1.0);
+    for (size_t i = 0; i < n; ++i) lb[i] = std::min(1.0, lower[i] / h[i]);
+    x[n] = 1 + 1e-9;  // s just above the bound: the start is feasible
+    ev.at(x, false);
+    SumData sum{ev.scale, execution_time};
+    nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(n + 1));
+    opt.set_lower_bounds(lb);
+    opt.set_min_objective(max_jerk_objective_cb, &ev);
+    // NLopt returns the best point within these tolerances: with 0, every point but the
+    // start violates an active constraint by rounding (~1e-12) and the start comes back
+    opt.add_inequality_mconstraint(max_jerk_constraints_cb, &ev,
+                                   std::vector<double>(ev.constraints.size(), kFeasibleTol / 10));
+    opt.add_equality_constraint(sum_constraint_cb, &sum, 1e-10);
+    opt.set_xtol_rel(options.relative_tolerance);
+    opt.set_ftol_rel(options.relative_tolerance * 1e-2);
+    opt.set_maxeval(options.max_evaluations - evaluations);
+    double f_opt = 0;
+    try {
+      status = status_name(opt.optimize(x, f_opt));
+    } catch (const nlopt::roundoff_limited&) {
+      status = "roundoff limited";
+    } catch (const nlopt::forced_stop&) {
+      status = "forced stop";
+    } catch (const std::runtime_error& e) {
+      status = std::string("failure: ") + e.what();
+    }
+    evaluations += ev.evaluations;
+    solves = ev.solves;
+    // the result put back on sum h = T exactly (SLSQP holds the equality to its tolerance),
+    // accepted when it keeps the limits and lowers the bound
+    std::vector<double> hx = ev.h_of(x);
+    double sum_x = 0;
+    for (double v : hx) sum_x += v;
+    for (double& v : hx) v *= execution_time / sum_x;
+    const Evaluation lim = evaluate(p, hx, solves);
+    const double s_x = jerk_bound(p, hx, solves);
+    if (!(lim.worst <= kFeasibleTol && s_x < best_s)) break;
+    const bool improved = s_x < best_s * (1 - options.relative_tolerance);
+    h = hx;
+    best_s = s_x;
+    if (!improved) break;
+  }
+  auto out = make_optimum(p, h, solves, evaluations, status, clock_start);
+  out.objective = best_s;
   return out;
 }
 

@@ -294,3 +294,91 @@ TEST(BSpline5OptimizerTest, ErrorsNameTheField) {
 
 }  // namespace
 }  // namespace trajsim::planners
+
+// ------------------------------------------------------------------ the max-jerk objective
+
+namespace trajsim::planners {
+namespace {
+
+// the largest |jerk control point| over the joints (the bound the max-jerk objective minimizes)
+double bound_of(const BSpline5Optimum& r) {
+  double m = 0;
+  for (const auto& b : r.bounds) m = std::max(m, b.jerk);
+  return m;
+}
+
+TEST(BSpline5MaxJerkProperty, EachObjectiveWinsItsOwnAtTheSameTime) {
+  // At the integral-of-squared-jerk optimum's execution time T, the max-jerk optimum (sum h = T,
+  // started from the integral optimum's intervals) must have a jerk bound no larger than the
+  // integral optimum's (that one is a feasible point of the max-jerk problem), and the integral optimum a jerk integral no larger than the
+  // max-jerk one's (at fixed T it minimizes the integral: its objective is W_T T + W_J int),
+  // both to the optimizers' tolerances; sum h = T to rounding, the limits kept.
+  std::mt19937_64 rng(testing::test_seed() + 11);
+  std::uniform_real_distribution<double> unit(0, 1);
+  const int cases = std::max(10, testing::test_cases() / 1000);
+  int violations = 0;
+  double gain_sum = 0;
+  for (int c = 0; c < cases; ++c) {
+    SCOPED_TRACE("case " + std::to_string(c));
+    const int points = 3 + c % 6, joints = 1 + c % 3;
+    const ViaPoints via = random_via(rng, points, joints);
+    std::vector<Limits> limits;
+    for (int j = 0; j < joints; ++j) limits.push_back({0.5 + 2 * unit(rng), 1 + 10 * unit(rng), 5 + 50 * unit(rng)});
+    auto l2 = optimize_bspline5(via.points, limits, TimeJerkWeights{1.0, 1e-3});
+    ASSERT_TRUE(l2) << l2.error().message;
+    auto mj = optimize_bspline5_max_jerk(via.points, limits, l2->execution_time, {}, l2->intervals);
+    ASSERT_TRUE(mj) << mj.error().message;
+    EXPECT_NEAR(mj->execution_time, l2->execution_time, 1e-12 * l2->execution_time);
+    EXPECT_LE(bound_of(*mj), bound_of(*l2));  // it starts there and takes improvements only
+    double i_l2 = 0, i_mj = 0;
+    for (double v : l2->jerk_integral) i_l2 += v;
+    for (double v : mj->jerk_integral) i_mj += v;
+    // the integral optimum stops at ftol_rel 1e-9 of its objective W_T T + W_J int, which leaves
+    // int uncertain by 1e-9 objective / W_J (absolute; ~1e-4 relative when the jerk term is a
+    // small part of it): ten times that allowed
+    EXPECT_LE(i_l2, i_mj + 10 * 1e-9 * l2->objective / 1e-3);
+    EXPECT_NEAR(mj->objective, bound_of(*mj), 1e-12 * bound_of(*mj));
+    violations += count_violations(*mj, limits);
+    gain_sum += 1 - bound_of(*mj) / bound_of(*l2);
+  }
+  EXPECT_EQ(violations, 0);
+  RecordProperty("mean_bound_reduction_percent", std::to_string(100 * gain_sum / cases));
+}
+
+TEST(BSpline5MaxJerkTest, OneIntervalHasNothingToChoose) {
+  // two via points: h_1 = T, the spline is the rest-to-rest quintic B-spline of duration T
+  const std::vector<Limits> limits{Limits{2.0, 10.0, 100.0}};
+  auto r = optimize_bspline5_max_jerk({{0.0}, {1.0}}, limits, 3.0);
+  ASSERT_TRUE(r) << r.error().message;
+  ASSERT_EQ(r->intervals.size(), 1u);
+  EXPECT_DOUBLE_EQ(r->intervals[0], 3.0);
+}
+
+TEST(BSpline5MaxJerkTest, ASymmetricPathGetsSymmetricIntervals) {
+  // 0 -> 1 -> 0 -> 1 -> 0 with equal steps: reversing time maps the problem onto itself, so the
+  // optimal intervals are a palindrome
+  const std::vector<Limits> limits{Limits{5.0, 50.0, 500.0}};
+  auto r = optimize_bspline5_max_jerk({{0.0}, {1.0}, {0.0}, {1.0}, {0.0}}, limits, 8.0);  // least time 6.32 s
+  ASSERT_TRUE(r) << r.error().message;
+  ASSERT_EQ(r->intervals.size(), 4u);
+  EXPECT_NEAR(r->intervals[0], r->intervals[3], 1e-6);
+  EXPECT_NEAR(r->intervals[1], r->intervals[2], 1e-6);
+  // and the bound is lower than the start's equal intervals
+  auto eq = interpolate_bspline5(ViaPoints{{0, 2, 4, 6, 8}, {{0.0}, {1.0}, {0.0}, {1.0}, {0.0}}});
+  ASSERT_TRUE(eq);
+  EXPECT_LT(bound_of(*r), eq->control_bounds()[0].jerk);
+}
+
+TEST(BSpline5MaxJerkTest, ErrorsNameTheField) {
+  const std::vector<Limits> limits{Limits{1.0, 10.0, 100.0}};
+  auto r = optimize_bspline5_max_jerk({{0.0}, {2.0}}, limits, 1.0);  // 2 m at 1 m/s: >= 2 s
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("execution_time = 1: below the least time the limits allow"), std::string::npos)
+      << r.error().message;
+  auto nan = optimize_bspline5_max_jerk({{0.0}, {2.0}}, limits, std::nan(""));
+  ASSERT_FALSE(nan);
+  EXPECT_NE(nan.error().message.find("execution_time"), std::string::npos) << nan.error().message;
+}
+
+}  // namespace
+}  // namespace trajsim::planners

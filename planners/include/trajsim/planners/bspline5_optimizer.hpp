@@ -56,7 +56,7 @@ struct BSpline5Optimum {
   std::vector<double> times{};          //!< via point times t_i, from 0 [s]
   double execution_time = 0;            //!< sum h_i [s]
   std::vector<double> jerk_integral{};  //!< int q_j'''^2 dt per joint
-  double objective = 0;                 //!< W_T sum h + W_J sum_j int q_j'''^2 dt
+  double objective = 0;                 //!< W_T sum h + W_J sum_j int q_j'''^2 dt (max-jerk: the bound)
   std::vector<Peaks> peaks{};           //!< exact max |v|, |a|, |j| per joint (Profile::peaks)
   std::vector<ControlBounds> bounds{};  //!< max |control point| per joint (>= peaks)
   int iterations = 0;                   //!< SLSQP objective evaluations over all runs (with line-search points)
@@ -70,6 +70,24 @@ struct BSpline5Optimum {
 Result<BSpline5Optimum> optimize_bspline5(const std::vector<std::vector<double>>& points,
                                           const std::vector<Limits>& limits, const TimeJerkWeights& weights,
                                           const BSpline5OptimizerOptions& options = {});
+
+/// The paper's other objective, the global minimum-jerk method it compares against: for a
+/// given execution time T (e.g. an optimize_bspline5 optimum's), the intervals (sum h_i = T)
+/// that minimize the largest jerk, as the B-spline bounds it: the largest |interior jerk
+/// control point| over the joints (the convex hull: the true peak |q'''| is at most that;
+/// BSpline5Optimum::peaks has the true one). The limits hold as in optimize_bspline5. Method:
+/// SLSQP on the epigraph form, min s subject to (J_i / s)^2 <= 1, sum h = T and the limits,
+/// from the least-time intervals (optimize_bspline5 with W_J = 0) stretched onto T, or from
+/// `start` (intervals scaled onto T, e.g. the integral optimum's) when it keeps the limits and
+/// bounds the jerk lower, restarted while it improves (only improvements are taken, so the
+/// result's bound is at most its start's);
+/// the result is rescaled onto sum h = T exactly and is the start when nothing better was
+/// found. `objective` is the bound reached. Errors name the field (a T below what the limits
+/// allow states that time).
+Result<BSpline5Optimum> optimize_bspline5_max_jerk(const std::vector<std::vector<double>>& points,
+                                                   const std::vector<Limits>& limits, double execution_time,
+                                                   const BSpline5OptimizerOptions& options = {},
+                                                   const std::vector<double>& start = {});
 
 /// One point of the time/jerk trade-off.
 struct ParetoPoint {
