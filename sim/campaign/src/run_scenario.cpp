@@ -354,6 +354,13 @@ Result<PathPlan> plan_path(const Scenario& s, const Robot& robot, const std::str
   const planners::TimeJerkWeights weights{s.profile.weight_time, s.profile.weight_jerk};
   auto optimum = planners::optimize_bspline5(joints, scenario_limits(s, robot), weights);
   if (!optimum) return Error{where(s) + ": profile (bspline5 optimizer): " + optimum.error().message};
+  if (s.profile.jerk_objective == "max") {
+    // the paper's comparison: at the integral optimum's execution time, the least maximum jerk
+    auto least = planners::optimize_bspline5_max_jerk(joints, scenario_limits(s, robot), optimum->execution_time, {},
+                                                      optimum->intervals);
+    if (!least) return Error{where(s) + ": profile (bspline5 max-jerk optimizer): " + least.error().message};
+    optimum = std::move(least);
+  }
   const planners::ViaPoints via{optimum->times, joints};
 
   // the profile through the via points at those times
@@ -398,8 +405,8 @@ Result<PathPlan> plan_path(const Scenario& s, const Robot& robot, const std::str
   const auto scan = planners::scan_singularities(planners::kUr5Dh, *traj, kManipulabilitySamples);
   r.min_manipulability = scan.min_manipulability;
   r.min_manipulability_time = scan.time;
-  r.optimizer = {weights.time,           weights.jerk,        optimum->objective, optimum->iterations,
-                 optimum->spline_solves, optimum->solve_time, optimum->status};
+  r.optimizer = {weights.time,        weights.jerk,           s.profile.jerk_objective, optimum->objective,
+                 optimum->iterations, optimum->spline_solves, optimum->solve_time,      optimum->status};
   return PathPlan{std::move(*traj), std::move(optimum).value(), std::move(r)};
 }
 

@@ -303,6 +303,7 @@ Result<Summary> read_summary(const J& j) {
       const std::string at = "planner.optimizer";
       p.optimizer.weight_time = r.number(*op, at, "weight_time");
       p.optimizer.weight_jerk = r.number(*op, at, "weight_jerk");
+      if (op->contains("jerk_objective")) p.optimizer.jerk_objective = r.text(*op, at, "jerk_objective");
       p.optimizer.objective = r.number(*op, at, "objective");
       p.optimizer.iterations = static_cast<int>(r.number(*op, at, "iterations"));
       p.optimizer.spline_solves = static_cast<int>(r.number(*op, at, "spline_solves"));
@@ -592,6 +593,7 @@ ordered_json to_json(const Summary& s) {
     ordered_json& op = pl["optimizer"];
     op["weight_time"] = number(p.optimizer.weight_time);
     op["weight_jerk"] = number(p.optimizer.weight_jerk);
+    op["jerk_objective"] = p.optimizer.jerk_objective;
     op["objective"] = number(p.optimizer.objective);
     op["iterations"] = p.optimizer.iterations;
     op["spline_solves"] = p.optimizer.spline_solves;

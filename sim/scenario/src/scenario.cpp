@@ -75,8 +75,9 @@ Err read_shaper(const YamlReader& r, const YAML::Node& n, const std::string& pat
 }
 
 Err read_profile(const YamlReader& r, const YAML::Node& n, ProfileSpec& p) {
-  if (auto e = r.known_keys(n, "profile",
-                            {"type", "duration", "vmax", "amax", "jmax", "weight_time", "weight_jerk", "shaper"})) {
+  if (auto e = r.known_keys(
+          n, "profile",
+          {"type", "duration", "vmax", "amax", "jmax", "weight_time", "weight_jerk", "jerk_objective", "shaper"})) {
     return e;
   }
   if (present(n["shaper"])) {
@@ -114,6 +115,13 @@ Err read_profile(const YamlReader& r, const YAML::Node& n, ProfileSpec& p) {
     if (auto e = r.number(n["weight_jerk"], "profile.weight_jerk", p.weight_jerk)) return e;
     if (p.weight_jerk < 0) {
       return r.error(n["weight_jerk"], "profile.weight_jerk", format_number(p.weight_jerk) + " must not be negative");
+    }
+  }
+  if (present(n["jerk_objective"])) {
+    if (auto e = r.text(n["jerk_objective"], "profile.jerk_objective", p.jerk_objective)) return e;
+    if (p.jerk_objective != "integral" && p.jerk_objective != "max") {
+      return r.error(n["jerk_objective"], "profile.jerk_objective",
+                     "'" + p.jerk_objective + "' is not an objective (integral, max)");
     }
   }
   const std::pair<const char*, std::vector<double>*> limits[] = {

@@ -12,6 +12,7 @@
 
 #include "trajsim/planners/bspline5.hpp"
 #include "trajsim/records/h5_recorder.hpp"
+#include "trajsim/scenario/sweep_plan.hpp"
 #include "trajsim/physics/runner.hpp"
 
 namespace trajsim::sim {
@@ -316,6 +317,32 @@ TEST(RunScenarioTest, OmegaProfilesShareTheOptimumsTimes) {
 
 namespace trajsim::sim {
 namespace {
+
+TEST(RunScenarioTest, TheMaxJerkObjectiveKeepsTheTimeAndLowersTheJerkBound) {
+  // profile.jerk_objective: max re-times the via points at the integral optimum's execution
+  // time for the least largest jerk control point (planners::optimize_bspline5_max_jerk)
+  Scenario s = omega_short();
+  const Robot robot = Robot::load(s.robot).value();
+  const PathPlan integral = plan_path(s, robot, "bspline5").value();
+  s = with_override(s, "profile.jerk_objective", "max").value();
+  const PathPlan mx = plan_path(s, robot, "bspline5").value();
+  EXPECT_NEAR(mx.report.execution_time, integral.report.execution_time, 1e-12 * integral.report.execution_time);
+  EXPECT_EQ(mx.report.optimizer.jerk_objective, "max");
+  EXPECT_EQ(integral.report.optimizer.jerk_objective, "integral");
+  double bound_i = 0, bound_m = 0;
+  for (const auto& b : integral.optimum.bounds) bound_i = std::max(bound_i, b.jerk);
+  for (const auto& b : mx.optimum.bounds) bound_m = std::max(bound_m, b.jerk);
+  EXPECT_LE(bound_m, bound_i);
+  EXPECT_DOUBLE_EQ(mx.report.optimizer.objective, bound_m);
+  // every via-point family takes the re-timed via points
+  const PathPlan c = plan_path(s, robot, "cubic_spline").value();
+  EXPECT_EQ(c.report.times, mx.report.times);
+  auto bad = with_override(s, "profile.jerk_objective", "peak");
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.error().message.find("profile.jerk_objective: 'peak' is not an objective (integral, max)"),
+            std::string::npos)
+      << bad.error().message;
+}
 
 TEST(RunScenarioTest, ShaperOnTheDominantModeStopsItsRinging) {
   // the strain-wave SCARA under its servo rings at its one tool mode (12.71 Hz, zeta 0.070 at

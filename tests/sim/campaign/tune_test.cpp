@@ -21,6 +21,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -37,7 +39,11 @@ using std::numbers::pi;
 using trajsim::testing::read;
 using trajsim::testing::source_dir;
 
-fs::path dir(const std::string& name) { return fs::path(::testing::TempDir()) / ("trajsim_tune_" + name); }
+// per process: ctest runs each test in a process of its own, and in parallel, each running the
+// fixture's tune into its own directory
+fs::path dir(const std::string& name) {
+  return fs::path(::testing::TempDir()) / ("trajsim_tune_" + name + "_" + std::to_string(::getpid()));
+}
 
 // dir(name), emptied
 fs::path temp(const std::string& name) {

@@ -206,7 +206,7 @@ TEST(SummaryJson, PathGroupsAreOptionalAndRoundTrip) {
   p.peak_jerk.assign(joints, 15.99);
   p.min_manipulability = 0.0512;
   p.min_manipulability_time = 1.25;
-  p.optimizer = {1.0, 1e-3, 4.16, 172, 3500, 0.42, "ftol_rel reached"};
+  p.optimizer = {1.0, 1e-3, "integral", 4.16, 172, 3500, 0.42, "ftol_rel reached"};
   s.planner = p;
   s.measured_jerk = MeasuredJerk{std::vector<double>(joints, 16.0), std::vector<double>(joints, 12.6)};
   const ordered_json j = to_json(s);
@@ -216,8 +216,8 @@ TEST(SummaryJson, PathGroupsAreOptionalAndRoundTrip) {
   EXPECT_EQ(keys(j["path"]), (std::vector<std::string>{"via_points", "max_deviation", "rms_deviation",
                                                        "reference_max_deviation", "reference_rms_deviation"}));
   EXPECT_EQ(keys(j["planner"]["optimizer"]),
-            (std::vector<std::string>{"weight_time", "weight_jerk", "objective", "iterations", "spline_solves",
-                                      "solve_time", "status"}));
+            (std::vector<std::string>{"weight_time", "weight_jerk", "jerk_objective", "objective", "iterations",
+                                      "spline_solves", "solve_time", "status"}));
   auto back = parse_summary(summary_text(s));
   ASSERT_TRUE(back.ok()) << back.error().message;
   EXPECT_EQ(*back, s);

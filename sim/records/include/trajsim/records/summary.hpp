@@ -89,11 +89,16 @@ struct ModelSummary {
 struct OptimizerSummary {
   double weight_time = 0;  //!< W_T [1/s]
   double weight_jerk = 0;  //!< W_J [s^5/rad^2]
-  double objective = 0;    //!< W_T sum h + W_J sum_j int (d3q_j/dt3)^2 dt at the optimum
-  int iterations = 0;      //!< SLSQP objective evaluations over all its runs
-  int spline_solves = 0;   //!< B-spline interpolations (finite differences included)
-  double solve_time = 0;   //!< wall time of the optimization [s] (varies from run to run)
-  std::string status;      //!< how SLSQP stopped
+  /// "integral" or "max" (scenario profile.jerk_objective); optional when reading (older
+  /// summaries: "integral")
+  std::string jerk_objective = "integral";
+  /// integral: W_T sum h + W_J sum_j int (d3q_j/dt3)^2 dt at the optimum; max: the largest
+  /// |jerk control point| reached [rad/s^3]
+  double objective = 0;
+  int iterations = 0;     //!< SLSQP objective evaluations over all its runs
+  int spline_solves = 0;  //!< B-spline interpolations (finite differences included)
+  double solve_time = 0;  //!< wall time of the optimization [s] (varies from run to run)
+  std::string status;     //!< how SLSQP stopped
 
   bool operator==(const OptimizerSummary&) const = default;
 };

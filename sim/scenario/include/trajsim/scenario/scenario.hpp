@@ -59,6 +59,10 @@ struct ProfileSpec {
   double weight_time = 1.0;
   /// Path scenarios: W_J, per unit of sum_j int (q_j''')^2 dt [s^5/rad^2], >= 0.
   double weight_jerk = 1e-3;
+  /// Path scenarios, `profile.jerk_objective`: "integral" (the time/jerk optimum of the weights)
+  /// or "max" (at that optimum's execution time, the intervals of least maximum jerk:
+  /// planners::optimize_bspline5_max_jerk); every via-point family uses the times it gives.
+  std::string jerk_objective = "integral";
   /// `shaper:` (a mapping, or a list of them for several modes: their shapers convolved).
   std::vector<ShaperSpec> shaper;
 };
