@@ -175,6 +175,7 @@ Result<TuneOutcome> run_tune(const Scenario& s, const TuneOptions& options) {
   // the candidates
   TuneOutcome out;
   out.scenario = s.name;
+  out.robust = options.robust;
   out.amax_box = options.amax;
   out.jmax_box = options.jmax;
   const bool defaults = options.profiles.empty();
@@ -710,6 +711,11 @@ std::string tune_markdown(const TuneOutcome& t) {
   } else {
     os << "A rigid robot: no closed-loop mode, no shaped candidates.\n";
   }
+  if (t.robust) {
+    os << "Robust: every point is judged on its worst case over " << t.robust->key << " =";
+    for (double v : t.robust->values) os << " " << num(v);
+    os << " (the shapers designed on the scenario as given).\n";
+  }
   os << t.history.size() << " points, " << t.runs << " runs (the probe included), " << t.rounds << " rounds.\n\n";
   os << "| candidate | k_a | k_j | move [s] | settling [s] | cycle [s] | peak torque [% of limit] | points |\n"
         "|---|---:|---:|---:|---:|---:|---:|---:|\n";
@@ -733,8 +739,8 @@ std::string tune_markdown(const TuneOutcome& t) {
   os << "\nBest: " << w.profile;
   if (w.cycle_time) os << ", cycle " << fixed(*w.cycle_time, 4) << " s";
   os << " (best.yaml).";
-  os << " The scenario as given (" << t.probe_profile << ", its own limits): "
-     << (t.probe_cycle ? "cycle " + fixed(*t.probe_cycle, 4) + " s." : std::string("never settles."));
+  os << " The scenario as given (" << t.probe_profile << ", its own limits" << (t.robust ? ", its own case only" : "")
+     << "): " << (t.probe_cycle ? "cycle " + fixed(*t.probe_cycle, 4) + " s." : std::string("never settles."));
   if (auto b = best_unshaped(t); b && *b != t.overall && w.cycle_time && t.history[*b].cycle_time) {
     const double cb = *t.history[*b].cycle_time;
     os << " The best unshaped, " << t.history[*b].profile << ", cycles in " << fixed(cb, 4) << " s: the best is "
@@ -761,6 +767,11 @@ std::string tune_json(const TuneOutcome& t) {
   j["box"] = {{"amax_scale", {t.amax_box.lo, t.amax_box.hi}}, {"jmax_scale", {t.jmax_box.lo, t.jmax_box.hi}}};
   j["as_given"] = {{"profile", t.probe_profile},
                    {"cycle_time", t.probe_cycle ? ordered_json(*t.probe_cycle) : ordered_json(nullptr)}};
+  if (t.robust) {
+    j["robust"] = {{"key", t.robust->key}, {"values", t.robust->values}};
+  } else {
+    j["robust"] = nullptr;
+  }
   j["runs"] = t.runs;
   j["rounds"] = t.rounds;
   j["best"] = ordered_json::object();

@@ -129,6 +129,7 @@ struct TuneOutcome {
   TuneRange amax_box, jmax_box;       //!< the boxes searched (options.amax, options.jmax)
   std::string probe_profile;          //!< the scenario as given (probe/): its profile
   std::optional<double> probe_cycle;  //!< and its cycle time [s]; unset: it never settled
+  std::optional<TuneRobust> robust;   //!< options.robust
   std::vector<TunePoint> history;     //!< every point, by index
   std::vector<std::size_t> best;      //!< per candidate (profiles order), its best point's index
   std::size_t overall = 0;            //!< the best point of all
