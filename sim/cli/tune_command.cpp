@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "cli_util.hpp"
+#include "render_flags.hpp"
 #include "sweep_command.hpp"
 #include "trajsim/campaign/tune.hpp"
 
@@ -23,12 +24,16 @@ struct TuneCliOptions {
   std::string scenario, out, amax = "0.25:2", jmax = "0.25:4", robust;
   std::vector<std::string> profiles;
   int jobs = 0;
-  bool quiet = false, keep_runs = false;
+  bool keep_runs = false;
+  RenderFlags render;  // --render, --frames, --size, --fps, --quiet
 };
 
 int run_tune_command(const TuneCliOptions& o) {
   auto s = sim::load_scenario(o.scenario);
   if (!s) return fail("tune", s.error());
+  const bool rendering = o.render.render || o.render.frames;
+  auto render = render_options(o.render, *s);
+  if (!render) return fail("tune", render.error());
   sim::TuneOptions to;
   auto a = sim::parse_tune_range(o.amax, "--amax-scale");
   if (!a) return fail("tune", a.error());
@@ -49,12 +54,12 @@ int run_tune_command(const TuneCliOptions& o) {
   // as in `sweep`: freed mjData blocks are reused from the heap, not unmapped (sweep_command.cpp)
   mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
   mallopt(M_TRIM_THRESHOLD, 512 * 1024 * 1024);
-  const bool tty = !o.quiet && isatty(fileno(stderr));
+  const bool tty = !o.render.quiet && isatty(fileno(stderr));
   if (tty) {
     to.progress = [](int round, const sim::SweepProgress& p, std::size_t before) {
       sweep_progress_line(p, "round " + std::to_string(round) + " (" + std::to_string(before) + " runs before) ");
     };
-  } else if (!o.quiet) {
+  } else if (!o.render.quiet) {
     // not a terminal (a log, a batch job): one line per round, when it is done
     to.progress = [](int round, const sim::SweepProgress& p, std::size_t before) {
       if (p.done != p.pending) return;
@@ -79,8 +84,18 @@ int run_tune_command(const TuneCliOptions& o) {
   } else {
     std::printf(": %s\n", w.feasible ? "no candidate settled within the hold window" : "no feasible point");
   }
-  std::printf("wrote %s/{tune.md,tune.json,history.csv,pareto.csv,best.yaml}\n", to.out_dir.c_str());
-  return w.cycle_time ? 0 : 1;
+  std::printf("wrote %s/{tune.md,tune.json,history.csv,pareto.csv,best.yaml,comparison.{json,csv,md}}\n",
+              to.out_dir.c_str());
+  const int status = w.cycle_time ? 0 : 1;
+  if (!rendering) return status;
+  // the pictures of the comparison's runs (as given, each candidate's best): their run.h5 are kept
+  auto pictures = sim::render_comparison(*s, r->comparison, to.out_dir, *render);
+  if (!pictures) {
+    std::fprintf(stderr, "trajsim tune: rendering failed: %s\n", pictures.error().message.c_str());
+    return 1;
+  }
+  std::printf("wrote %s\n", pictures->report.c_str());
+  return status;
 }
 
 }  // namespace
@@ -104,12 +119,15 @@ std::function<int()> add_tune_command(CLI::App& app) {
       "Writes DIR/history.csv (every point), DIR/pareto.csv (move vs settling time), DIR/tune.{md,json}\n"
       "(each candidate's best, the best against the best unshaped), DIR/best.yaml (the scenario with the\n"
       "best profile: `trajsim run DIR/best.yaml`), and each round's sweep in DIR/rounds/NN/ (every run's\n"
-      "summary.json; run.h5 only for each candidate's best point unless --keep-runs).\n"
+      "summary.json; run.h5 only for each candidate's best point unless --keep-runs). DIR/comparison.{json,\n"
+      "csv,md}: the scenario as given and each candidate's best (its worst case), side by side; --render\n"
+      "adds their videos, side_by_side.mp4 and report.html, as `compare --render` does.\n"
       "Default candidates: ";
   footer += profiles.str();
   footer +=
       " (shaped ones only on a compliant robot).\n"
-      "Exit status: 0 a point settled, 1 none did, 2 bad input, 130 interrupted (SIGINT/SIGTERM).";
+      "Exit status: 0 a point settled, 1 none did or rendering failed (the tables are complete), 2 bad\n"
+      "input, 130 interrupted (SIGINT/SIGTERM).";
   cmd->footer(footer);
   cmd->add_option("scenario", o->scenario, "point-to-point scenario YAML file")->required();
   cmd->add_option("--profiles", o->profiles, "candidates, e.g. scurve,trapezoidal+zv (default: above)")->delimiter(',');
@@ -119,7 +137,7 @@ std::function<int()> add_tune_command(CLI::App& app) {
   cmd->add_option("--jobs,-j", o->jobs, "worker threads (default: the number of CPUs)")->check(CLI::PositiveNumber);
   cmd->add_option("--out", o->out, "output directory (default output/<scenario>_tune)");
   cmd->add_flag("--keep-runs", o->keep_runs, "keep every run's run.h5 (default: each candidate's best only)");
-  cmd->add_flag("--quiet,-q", o->quiet, "no progress on stderr");
+  add_render_flags(*cmd, o->render);
   return [o] { return run_tune_command(*o); };
 }
 

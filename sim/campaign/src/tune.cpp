@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "trajsim/campaign/compare.hpp"
 #include "trajsim/campaign/run_scenario.hpp"
 #include "trajsim/io/atomic_path.hpp"
 #include "trajsim/planners/planner.hpp"
@@ -25,6 +26,12 @@ using nlohmann::ordered_json;
 
 // the shortest of %.15g / %.17g that reads back as the same double
 std::string num(double v) { return format_number(v); }
+
+std::string fixed_text(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
 
 std::string list_text(const std::vector<double>& v) {
   std::string s = "[";
@@ -221,6 +228,7 @@ Result<TuneOutcome> run_tune(const Scenario& s, const TuneOptions& options) {
   if (ec) return Error{options.out_dir + ": cannot create the output directory (" + ec.message() + ")"};
 
   // the probe: the scenario as given, whose dominant closed-loop mode the shapers are designed on
+  Summary probe_summary;
   {
     RunOptions ro;
     ro.robot = &*robot;
@@ -235,6 +243,7 @@ Result<TuneOutcome> run_tune(const Scenario& s, const TuneOptions& options) {
       return out;
     }
     out.probe_profile = r->summary.profile;
+    probe_summary = r->summary;
     if (r->summary.ok && r->summary.settling.settled && r->summary.settling.time) {
       out.probe_cycle = r->summary.duration + *r->summary.settling.time;
     }
@@ -280,6 +289,8 @@ Result<TuneOutcome> run_tune(const Scenario& s, const TuneOptions& options) {
   std::map<Key, std::size_t> seen;
   std::vector<std::size_t> candidate_of;  // per point
   std::vector<bool> has_h5;               // per point: its runs' run.h5 are still on disk
+  std::vector<Summary> worst_case;        // per point: the summary of its worst case's run
+  std::vector<std::size_t> worst_index;   // and which case that is
   // run.h5 (~8 MB at 8 kHz) is kept for each candidate's best point so far only: a point
   // that is not its candidate's best never becomes it again (bests only improve)
   auto prune = [&] {
@@ -311,6 +322,8 @@ Result<TuneOutcome> run_tune(const Scenario& s, const TuneOptions& options) {
       seen[k] = out.history.size();
       candidate_of.push_back(c);
       has_h5.push_back(true);
+      worst_case.emplace_back();
+      worst_index.push_back(0);
       TunePoint p;
       p.index = out.history.size();
       p.round = out.rounds;
@@ -355,8 +368,15 @@ Result<TuneOutcome> run_tune(const Scenario& s, const TuneOptions& options) {
       TunePoint& p = out.history[i];
       p.feasible = p.settled = true;
       double cycle = 0, settle = 0;
+      double worst = -1;  // the worst case: unsettled (infinite cycle) before the longest cycle
       for (std::size_t k2 = 0; k2 < cases; ++k2) {
         const Summary& m = r->rows[(i - first) * cases + k2].parsed;
+        const double c = m.ok && m.settling.settled && m.settling.time ? m.duration + *m.settling.time : INFINITY;
+        if (c > worst) {
+          worst = c;
+          worst_case[i] = m;
+          worst_index[i] = k2;
+        }
         p.move_time = std::max(p.move_time, m.duration);
         p.feasible = p.feasible && m.ok && m.torque.saturated_time == 0;
         p.saturated_time = std::max(p.saturated_time, m.torque.saturated_time);
@@ -573,6 +593,21 @@ Result<TuneOutcome> run_tune(const Scenario& s, const TuneOptions& options) {
     }
   }
 
+  // the comparison: the scenario as given, then each candidate's best (its worst case's run)
+  out.comparison.scenario = s.name;
+  {
+    Summary as_given = probe_summary;
+    as_given.profile += " (as given)";
+    out.comparison.rows.push_back(comparison_row(as_given, (fs::path(options.out_dir) / "probe").string()));
+  }
+  for (std::size_t b : out.best) {
+    const TunePoint& p = out.history[b];
+    Summary m = worst_case[b];
+    m.profile = p.profile + " k_a=" + fixed_text(p.amax_scale, 4);
+    if (cands[candidate_of[b]].jerk) m.profile += " k_j=" + fixed_text(p.jmax_scale, 4);
+    out.comparison.rows.push_back(comparison_row(m, (fs::path(options.out_dir) / p.runs[worst_index[b]]).string()));
+  }
+
   // best.yaml: the scenario with the winner's profile; its robot relative to out_dir
   const TunePoint& w = out.history[out.overall];
   std::vector<std::pair<std::string, std::string>> ov{{"profile.type", w.profile}, {"profile.amax", list_text(w.amax)}};
@@ -603,6 +638,7 @@ Result<TuneOutcome> run_tune(const Scenario& s, const TuneOptions& options) {
   for (const auto& [name, text] : files) {
     if (auto e = write_file_atomic((fs::path(options.out_dir) / name).string(), text)) return *e;
   }
+  if (auto e = write_comparison(out.comparison, options.out_dir)) return *e;
   return out;
 }
 
@@ -619,12 +655,6 @@ std::string joined(const std::vector<double>& v) {
     s += num(v[i]);
   }
   return s;
-}
-
-std::string fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
 }
 
 ordered_json point_json(const TunePoint& p) {
@@ -692,7 +722,7 @@ std::string tune_pareto_csv(const TuneOutcome& t) {
 std::string tune_markdown(const TuneOutcome& t) {
   // a factor, marked when it lies on its box's edge (the box may be too small)
   auto factor = [](double k, const TuneRange& box) {
-    std::string s = fixed(k, 4);
+    std::string s = fixed_text(k, 4);
     if (!box.fixed() && (std::abs(std::log(k / box.lo)) < 1e-9 || std::abs(std::log(k / box.hi)) < 1e-9)) {
       s += " (edge)";
     }
@@ -707,7 +737,8 @@ std::string tune_markdown(const TuneOutcome& t) {
      << "point lies on the box's edge, and a wider box may do better.\n";
   if (t.design) {
     os << "Shapers designed on the dominant closed-loop mode of the scenario as given: "
-       << fixed(t.design->natural_frequency, 4) << " Hz natural, zeta " << fixed(t.design->damping_ratio, 4) << ".\n";
+       << fixed_text(t.design->natural_frequency, 4) << " Hz natural, zeta " << fixed_text(t.design->damping_ratio, 4)
+       << ".\n";
   } else {
     os << "A rigid robot: no closed-loop mode, no shaped candidates.\n";
   }
@@ -725,34 +756,34 @@ std::string tune_markdown(const TuneOutcome& t) {
     for (const auto& q : t.history) n += q.profile == t.profiles[c];
     os << "| " << t.profiles[c] << (t.best[c] == t.overall ? " **(best)**" : "") << " | "
        << factor(p.amax_scale, t.amax_box) << " | " << (jerk(p.profile) ? factor(p.jmax_scale, t.jmax_box) : "-")
-       << " | " << fixed(p.move_time, 4) << " | ";
+       << " | " << fixed_text(p.move_time, 4) << " | ";
     if (!p.feasible) {
-      os << "infeasible (saturated " << fixed(p.saturated_time, 4) << " s) | - | ";
+      os << "infeasible (saturated " << fixed_text(p.saturated_time, 4) << " s) | - | ";
     } else if (!p.settled) {
-      os << "never (residual " << fixed(p.residual, 2) << " x band) | - | ";
+      os << "never (residual " << fixed_text(p.residual, 2) << " x band) | - | ";
     } else {
-      os << fixed(*p.settling_time, 4) << " | " << fixed(*p.cycle_time, 4) << " | ";
+      os << fixed_text(*p.settling_time, 4) << " | " << fixed_text(*p.cycle_time, 4) << " | ";
     }
-    os << fixed(100 * p.peak_torque_fraction, 1) << " | " << n << " |\n";
+    os << fixed_text(100 * p.peak_torque_fraction, 1) << " | " << n << " |\n";
   }
   const TunePoint& w = t.history[t.overall];
   os << "\nBest: " << w.profile;
-  if (w.cycle_time) os << ", cycle " << fixed(*w.cycle_time, 4) << " s";
+  if (w.cycle_time) os << ", cycle " << fixed_text(*w.cycle_time, 4) << " s";
   os << " (best.yaml).";
   os << " The scenario as given (" << t.probe_profile << ", its own limits" << (t.robust ? ", its own case only" : "")
-     << "): " << (t.probe_cycle ? "cycle " + fixed(*t.probe_cycle, 4) + " s." : std::string("never settles."));
+     << "): " << (t.probe_cycle ? "cycle " + fixed_text(*t.probe_cycle, 4) + " s." : std::string("never settles."));
   if (auto b = best_unshaped(t); b && *b != t.overall && w.cycle_time && t.history[*b].cycle_time) {
     const double cb = *t.history[*b].cycle_time;
-    os << " The best unshaped, " << t.history[*b].profile << ", cycles in " << fixed(cb, 4) << " s: the best is "
-       << fixed(100 * (cb - *w.cycle_time) / cb, 1) << " % shorter.";
+    os << " The best unshaped, " << t.history[*b].profile << ", cycles in " << fixed_text(cb, 4) << " s: the best is "
+       << fixed_text(100 * (cb - *w.cycle_time) / cb, 1) << " % shorter.";
   }
   os << "\n\n## Pareto set (move time, settling time)\n\n| point | candidate | k_a | k_j | move [s] | settling [s] | "
         "cycle [s] |\n|---:|---|---:|---:|---:|---:|---:|\n";
   for (std::size_t i : t.pareto) {
     const auto& p = t.history[i];
-    os << "| " << p.index << " | " << p.profile << " | " << fixed(p.amax_scale, 4) << " | "
-       << (jerk(p.profile) ? fixed(p.jmax_scale, 4) : "-") << " | " << fixed(p.move_time, 4) << " | "
-       << fixed(*p.settling_time, 4) << " | " << fixed(*p.cycle_time, 4) << " |\n";
+    os << "| " << p.index << " | " << p.profile << " | " << fixed_text(p.amax_scale, 4) << " | "
+       << (jerk(p.profile) ? fixed_text(p.jmax_scale, 4) : "-") << " | " << fixed_text(p.move_time, 4) << " | "
+       << fixed_text(*p.settling_time, 4) << " | " << fixed_text(*p.cycle_time, 4) << " |\n";
   }
   return os.str();
 }

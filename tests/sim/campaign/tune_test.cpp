@@ -186,12 +186,25 @@ TEST_F(TuneOscillator, KeepsRunH5ForEachCandidatesBestOnly) {
   }
 }
 
+TEST_F(TuneOscillator, TheComparisonHasTheScenarioAsGivenThenEachCandidatesBest) {
+  const Comparison& c = result_->comparison;
+  ASSERT_EQ(c.rows.size(), 1 + result_->profiles.size());
+  EXPECT_EQ(c.rows[0].summary.profile, "trapezoidal (as given)");
+  EXPECT_EQ(c.rows[2].summary.profile, "trapezoidal+zv k_a=1.0000");
+  EXPECT_EQ(c.rows[3].summary.profile.rfind("scurve k_a=1.0000 k_j=", 0), 0u) << c.rows[3].summary.profile;
+  const TunePoint& zv = result_->history[result_->best[1]];
+  EXPECT_EQ(c.rows[2].cycle_time, zv.cycle_time);
+  EXPECT_TRUE(fs::exists(fs::path(c.rows[2].out_dir) / "run.h5"));
+  EXPECT_NE(read(dir("oscillator") / "comparison.md").find("| trapezoidal+zv k_a=1.0000 |"), std::string::npos);
+}
+
 TEST_F(TuneOscillator, OneAndTwoWorkersWriteTheSameBytes) {
   const fs::path one = temp("one_job");
   auto r = run_tune(oscillator(), oscillator_options(one, 1));
   ASSERT_TRUE(r) << r.error().message;
   const fs::path two = dir("oscillator");
-  for (const char* f : {"history.csv", "pareto.csv", "tune.md", "tune.json", "best.yaml"}) {
+  for (const char* f : {"history.csv", "pareto.csv", "tune.md", "tune.json", "best.yaml", "comparison.json",
+                        "comparison.csv", "comparison.md"}) {
     EXPECT_EQ(read(one / f), read(two / f)) << f;
   }
 }

@@ -45,6 +45,7 @@
 #include <vector>
 
 #include "trajsim/campaign/parallel_sweep.hpp"
+#include "trajsim/records/comparison.hpp"
 #include "trajsim/scenario/scenario.hpp"
 
 namespace trajsim::sim {
@@ -139,6 +140,9 @@ struct TuneOutcome {
   int rounds = 0;                     //!< rounds run (the grid included)
   double wall_s = 0;                  //!< wall time [s] (reported, never in the tables)
   bool interrupted = false;           //!< options.cancel stopped it: no tables written
+  /// comparison.{json,csv,md}: the scenario as given ("<profile> (as given)"), then each
+  /// candidate's best ("<profile> k_a=... [k_j=...]"), each row its worst case's run
+  Comparison comparison;
 };
 
 /// Runs the search on a point-to-point scenario and writes, in out_dir:
@@ -149,6 +153,8 @@ struct TuneOutcome {
 ///   history.csv             one row per point, by index
 ///   pareto.csv              the Pareto set of (move time, settling time)
 ///   tune.md, tune.json      per candidate its best; the best of all against the best unshaped
+///   comparison.{json,csv,md}  the scenario as given and each candidate's best, side by side (the
+///                           comparison files of `trajsim compare`; rows: TuneOutcome::comparison)
 ///   best.yaml               the scenario with the best point's profile: ready to run
 /// Every table is written after the last round, atomically. Bad input (a path scenario, a
 /// limit the scenario lacks, a shaped candidate on a rigid robot, a bad range) is an Error
