@@ -35,7 +35,8 @@ TEST(TuneCommandTest, NamesTheZvTrapezoidOnTheOscillator) {
   EXPECT_NE(r.out.find("best: trapezoidal+zv k_a 1.0000: move 2.2500 s + settling 0.0000 s = cycle 2.2500 s"),
             std::string::npos)
       << r.out;
-  for (const char* f : {"tune.md", "tune.json", "history.csv", "pareto.csv", "best.yaml", "probe/summary.json"}) {
+  for (const char* f : {"tune.md", "tune.json", "history.csv", "pareto.csv", "best.yaml", "probe/summary.json",
+                        "comparison.md", "comparison.csv", "comparison.json"}) {
     EXPECT_TRUE(fs::exists(out / f)) << f;
   }
   EXPECT_NE(read(out / "best.yaml").find("type: trapezoidal+zv"), std::string::npos);

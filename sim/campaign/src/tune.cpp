@@ -43,7 +43,7 @@ std::string list_text(const std::vector<double>& v) {
   return s;
 }
 
-Result<double> parse_positive(const std::string& text, const std::string& what) {
+Result<double> parse_number(const std::string& text, const std::string& what) {
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
   if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v)) {
@@ -101,11 +101,11 @@ Result<TuneRange> parse_tune_range(const std::string& text, const std::string& w
   const auto parts = split(text, ':');
   if (parts.size() > 2) return Error{what + " = '" + text + "': expected LO:HI or one value"};
   TuneRange r;
-  auto lo = parse_positive(parts[0], what);
+  auto lo = parse_number(parts[0], what);
   if (!lo) return lo.error();
   r.lo = r.hi = *lo;
   if (parts.size() == 2) {
-    auto hi = parse_positive(parts[1], what);
+    auto hi = parse_number(parts[1], what);
     if (!hi) return hi.error();
     r.hi = *hi;
   }
@@ -125,13 +125,13 @@ Result<TuneRobust> parse_tune_robust(const std::string& text) {
   if (parts.size() < 2 || parts.size() > 3) {
     return Error{"--robust = '" + text + "': expected KEY=LO:HI[:N] (e.g. payload.mass=0:2)"};
   }
-  auto lo = parse_positive(parts[0], "--robust " + r.key + " LO");
+  auto lo = parse_number(parts[0], "--robust " + r.key + " LO");
   if (!lo) return lo.error();
-  auto hi = parse_positive(parts[1], "--robust " + r.key + " HI");
+  auto hi = parse_number(parts[1], "--robust " + r.key + " HI");
   if (!hi) return hi.error();
   int n = 3;
   if (parts.size() == 3) {
-    auto v = parse_positive(parts[2], "--robust " + r.key + " N");
+    auto v = parse_number(parts[2], "--robust " + r.key + " N");
     if (!v) return v.error();
     if (*v != std::floor(*v) || *v < 2 || *v > 50) {
       return Error{"--robust = '" + text + "': N must be a whole number from 2 to 50 (the cases, ends included)"};
@@ -188,7 +188,11 @@ Result<TuneOutcome> run_tune(const Scenario& s, const TuneOptions& options) {
   const bool defaults = options.profiles.empty();
   const std::vector<std::string> names = defaults ? default_tune_profiles() : options.profiles;
   std::vector<Candidate> cands;
-  for (const auto& n : names) {
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const std::string& n = names[k];
+    if (std::find(names.begin(), names.begin() + static_cast<std::ptrdiff_t>(k), n) != names.begin() + k) {
+      return Error{"--profiles: '" + n + "' is given twice"};
+    }
     auto p = parse_profile_name(n);
     if (!p) return Error{"--profiles: " + p.error().message};
     bool p2p = false;
@@ -217,6 +221,11 @@ Result<TuneOutcome> run_tune(const Scenario& s, const TuneOptions& options) {
     jmax0.push_back(limits[i].jmax.value_or(0));
   }
   if (options.robust) {
+    const std::string& key = options.robust->key;
+    if (key == "profile" || key == "profile.type" || key == "profile.amax" || key == "profile.jmax" ||
+        key == "profile.shaper") {
+      return Error{"--robust: " + key + ": the tuner sets it (the candidates, their limits and the shaper design)"};
+    }
     for (double v : options.robust->values) {
       if (auto e = with_override(s, options.robust->key, num(v)); !e) {
         return Error{"--robust: " + e.error().message};

@@ -284,6 +284,20 @@ TEST(Tune, RefusesWhatItCannotSearch) {
     ASSERT_FALSE(r);
     EXPECT_NE(r.error().message.find("zz"), std::string::npos) << r.error().message;
   }
+  {
+    o.profiles = {"scurve", "trapezoidal", "scurve"};
+    auto r = run_tune(s, o);
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.error().message, "--profiles: 'scurve' is given twice");
+  }
+  {
+    o.profiles = {"scurve"};
+    o.robust = parse_tune_robust("profile.amax=1:2").value();
+    auto r = run_tune(s, o);
+    ASSERT_FALSE(r);
+    EXPECT_NE(r.error().message.find("--robust: profile.amax: the tuner sets it"), std::string::npos)
+        << r.error().message;
+  }
   EXPECT_FALSE(fs::exists(o.out_dir)) << "nothing is written for bad input";
 }
 
