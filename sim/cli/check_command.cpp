@@ -1,5 +1,7 @@
 #include "check_command.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -48,6 +50,18 @@ Result<std::vector<std::string>> scenario_files(const std::vector<std::string>& 
 int run_check(const CheckOptions& o) {
   auto files = scenario_files(o.inputs);
   if (!files) return fail("check", files.error());
+  // the JUnit file's place is checked before anything runs, not after every simulation
+  if (!o.junit.empty()) {
+    const fs::path parent = fs::path(o.junit).parent_path().empty() ? fs::path(".") : fs::path(o.junit).parent_path();
+    std::error_code ec;
+    if (!fs::is_directory(parent, ec)) {
+      return fail("check", Error{"--junit " + o.junit + ": " + parent.string() + " is not a directory"});
+    }
+    if (fs::is_directory(o.junit, ec)) return fail("check", Error{"--junit " + o.junit + ": a directory"});
+    if (::access(parent.c_str(), W_OK) != 0) {
+      return fail("check", Error{"--junit " + o.junit + ": " + parent.string() + " is not writable"});
+    }
+  }
   // every scenario is read and validated before anything runs
   std::vector<sim::Scenario> scenarios;
   for (const auto& f : *files) {

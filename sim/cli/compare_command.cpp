@@ -1,6 +1,8 @@
 #include "compare_command.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -37,18 +39,33 @@ struct CompareOptions {
   RenderFlags render;
 };
 
-// a path scenario's time/jerk trade-off into DIR/pareto.{csv,md}
-int write_pareto(const sim::Scenario& s, const std::string& weights_text, bool runs, bool quiet,
-                 const std::string& out) {
-  std::vector<double> weights = sim::default_pareto_weights();
-  if (!weights_text.empty()) {
-    auto w = parse_list("--pareto", weights_text);
-    if (!w) return fail("compare", w.error());
-    for (double x : *w) {
-      if (!(x >= 0)) return fail("compare", invalid("--pareto", x, "a jerk weight W_J must not be negative"));
+// --pareto's jerk weights (default_pareto_weights when none are given), checked before anything runs
+Result<std::vector<double>> pareto_weights(const std::string& text) {
+  if (text.empty()) return sim::default_pareto_weights();
+  auto w = parse_list("--pareto", text);
+  if (!w) return w.error();
+  for (double x : *w) {
+    if (!(std::isfinite(x) && x >= 0)) {
+      return invalid("--pareto", x, "a jerk weight W_J must be a finite number >= 0");
     }
-    weights = std::move(w).value();
   }
+  return w;
+}
+
+// the first value given twice in `values`, if any
+std::optional<std::string> duplicate(const std::vector<std::string>& values) {
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    if (std::find(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values[k]) !=
+        values.begin() + static_cast<std::ptrdiff_t>(k)) {
+      return values[k];
+    }
+  }
+  return std::nullopt;
+}
+
+// a path scenario's time/jerk trade-off into DIR/pareto.{csv,md}
+int write_pareto(const sim::Scenario& s, const std::vector<double>& weights, bool runs, bool quiet,
+                 const std::string& out) {
   auto rows = sim::pareto_scenario(s, weights);
   if (!rows) return fail("compare", rows.error());
   if (runs) {
@@ -79,6 +96,10 @@ int run_compare(const CompareOptions& o) {
   }
   const auto profiles = o.profiles.empty() ? sim::default_profiles(*s) : split(o.profiles);
   if (profiles.empty()) return fail("compare", Error{"--profiles: no profile named"});
+  // one run per profile and directory: a profile named twice would write one directory twice
+  if (auto d = duplicate(profiles)) return fail("compare", Error{"--profiles: '" + *d + "' is given twice"});
+  const auto weights = pareto_weights(o.pareto);
+  if (!weights) return fail("compare", weights.error());
   const std::string out = o.out.empty() ? (fs::path("output") / s->name).string() : o.out;
   const auto progress = [&o](size_t done, size_t total, const std::string& what) {
     if (!o.render.quiet) terminal_progress(done, total, what);
@@ -92,6 +113,9 @@ int run_compare(const CompareOptions& o) {
   if (!o.sweep.empty()) {
     auto spec = sim::parse_sweep(o.sweep);
     if (!spec) return fail("compare", spec.error());
+    if (auto d = duplicate(spec->values)) {
+      return fail("compare", Error{"--sweep " + spec->key + ": the value " + *d + " is given twice"});
+    }
     // the sweep engine of `trajsim sweep`, one run at a time as compare runs them
     sim::SweepOptions so;
     so.out_dir = out;
@@ -111,7 +135,7 @@ int run_compare(const CompareOptions& o) {
   std::printf("%s", sim::comparison_markdown(*c).c_str());
   std::printf("\nwrote %s/comparison.{json,csv,md} and one directory per profile\n", out.c_str());
   if (s->cartesian) {
-    if (const int status = write_pareto(*s, o.pareto, o.pareto_runs, o.render.quiet, out); status != 0) return status;
+    if (const int status = write_pareto(*s, *weights, o.pareto_runs, o.render.quiet, out); status != 0) return status;
   }
   if (!rendering) return 0;
 

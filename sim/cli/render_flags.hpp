@@ -16,8 +16,9 @@ struct RenderFlags {
   bool render = false;  //!< --render
   bool frames = false;  //!< --frames (implies --render)
   std::string size;     //!< --size WxH
-  double fps = 0;       //!< --fps; 0: the scenario's
-  bool quiet = false;   //!< --quiet
+  double fps = 0;       //!< --fps (when given: fps_option counts it); else the scenario's
+  CLI::Option* fps_option = nullptr;
+  bool quiet = false;  //!< --quiet
 };
 
 /// Adds the flags to a subcommand.

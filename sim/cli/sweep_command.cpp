@@ -150,7 +150,7 @@ std::function<int()> add_sweep_command(CLI::App& app) {
       "finished runs stay complete; --resume then skips them. A second signal kills at once.\n"
       "Exit status: 0 every run ok, 1 a run failed (ok: false), 2 bad input, 130 interrupted.");
   cmd->add_option("sweep", o->file, "sweep YAML file")->required();
-  cmd->add_option("--jobs,-j", o->jobs, "worker threads (default: the number of CPUs)")->check(CLI::PositiveNumber);
+  cmd->add_option("--jobs,-j", o->jobs, "worker threads (default: the number of CPUs)")->check(CLI::Range(1, 4096));
   cmd->add_option("--shard", o->shard, "I/N: run the I-th of N slices (run index mod N == I)");
   cmd->add_option("--out", o->out, "output directory (default output/<sweep name>)");
   cmd->add_flag("--resume", o->resume, "skip runs whose outputs are complete in the output directory");

@@ -134,7 +134,7 @@ std::function<int()> add_tune_command(CLI::App& app) {
   cmd->add_option("--amax-scale", o->amax, "LO:HI of k_a, or one value to fix it (default 0.25:2)");
   cmd->add_option("--jmax-scale", o->jmax, "LO:HI of k_j, or one value to fix it (default 0.25:4)");
   cmd->add_option("--robust", o->robust, "KEY=LO:HI[:N]: minimize the worst case over N values of KEY");
-  cmd->add_option("--jobs,-j", o->jobs, "worker threads (default: the number of CPUs)")->check(CLI::PositiveNumber);
+  cmd->add_option("--jobs,-j", o->jobs, "worker threads (default: the number of CPUs)")->check(CLI::Range(1, 4096));
   cmd->add_option("--out", o->out, "output directory (default output/<scenario>_tune)");
   cmd->add_flag("--keep-runs", o->keep_runs, "keep every run's run.h5 (default: each candidate's best only)");
   add_render_flags(*cmd, o->render);

@@ -2,6 +2,8 @@
 // (moved from compare_command_test.cpp).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -74,6 +76,25 @@ TEST(CheckCommandTest, ChecksReadTheComparisonColumns) {
   std::snprintf(expect, sizeof expect, "scurve %.6g vs trapezoidal %.6g", runs["scurve"]["cycle_time"].get<double>(),
                 runs["trapezoidal"]["cycle_time"].get<double>());
   EXPECT_NE(r.out.find(expect), std::string::npos) << expect << "\n" << r.out;
+}
+
+// #16 class 8/9: flags that were accepted, or checked only after every simulation, exit 2 with
+// one line before anything runs or is written
+void expect_refused(const std::string& args, const std::string& expected, const std::string& out) {
+  SCOPED_TRACE(args);
+  auto r = run_command(bin() + " " + args);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find(expected), std::string::npos) << "expected: " << expected << "\n     got: " << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out)) << "something was written";
+}
+
+TEST(CheckCommandTest, AJunitFileThatCannotBeWrittenIsRefusedBeforeAnyRun) {
+  const std::string out = ::testing::TempDir() + "/trajsim_check_refused";
+  const std::string pd = source_dir() + "/scenarios/regression/ur5_pd.yaml --out " + out;
+  expect_refused("check " + pd + " --junit /nonexistent/x.xml",
+                 "--junit /nonexistent/x.xml: /nonexistent is not a directory", out);
+  expect_refused("check " + pd + " --junit " + ::testing::TempDir(), ": a directory", out);
 }
 
 }  // namespace

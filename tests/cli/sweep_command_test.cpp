@@ -181,4 +181,10 @@ TEST(SweepCommandTest, BadInputExitsTwoWithOneLine) {
   EXPECT_NE(shard.err.find("--shard = '2/2': I must be in 0..1"), std::string::npos) << shard.err;
 }
 
+TEST(SweepCommandTest, JobsOutOfRangeStatesTheRange) {
+  auto r = run_command(bin() + " sweep nowhere.yaml --jobs 0");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--jobs: Value 0 not in range 1 to 4096"), std::string::npos) << r.err;  // was: to 1.8e308
+}
+
 }  // namespace
