@@ -97,4 +97,32 @@ TEST(CheckCommandTest, AJunitFileThatCannotBeWrittenIsRefusedBeforeAnyRun) {
   expect_refused("check " + pd + " --junit " + ::testing::TempDir(), ": a directory", out);
 }
 
+TEST(CheckCommandTest, AnUnknownMetricIsBadInputFoundBeforeAnyRun) {
+  // it was a failed check (exit 1) after the simulations; it is the scenario's error (exit 2)
+  const std::string dir = ::testing::TempDir() + "/trajsim_check_metric";
+  std::filesystem::create_directories(dir);
+  std::string text = read(source_dir() + "/scenarios/scara_p2p.yaml");
+  text.replace(text.find("../models"), 9, source_dir() + "/models");
+  const std::pair<const char*, const char*> cases[] = {
+      {"metric: settling.nonsense", "settling.nonsense: 'nonsense' is not a key of settling (it has: settled time"},
+      {"metric: setling.time", "setling.time: 'setling' is not a key of summary.json (it has: scenario"},
+      {"metric: profile", "profile: not a number (text)"},
+      {"compare: torque", "torque: not a number (a group)"}};
+  for (const auto& [check, expected] : cases) {
+    SCOPED_TRACE(check);
+    const std::string file = dir + "/s.yaml";
+    std::string body = std::string(check).rfind("compare", 0) == 0
+                           ? "checks:\n  - " + std::string(check) + "\n    lower: scurve\n    than: quintic\n"
+                           : "checks:\n  - " + std::string(check) + "\n    profile: scurve\n    max: 1\n";
+    std::ofstream(file) << text << body;
+    expect_refused("check " + file + " --out " + dir + "/out", expected, dir + "/out");
+  }
+  // what the shipped checks use is accepted: indices, the closed-loop modes, the comparison's columns
+  std::ofstream(dir + "/ok.yaml") << text
+                                  << "checks:\n  - metric: torque.peak[1]\n    profile: scurve\n    max: 1000\n"
+                                     "  - metric: cycle_time\n    profile: scurve\n    max: 100\n";
+  auto ok = run_command(bin() + " check " + dir + "/ok.yaml --out " + dir + "/ok_out");
+  EXPECT_EQ(ok.status, 0) << ok.err;
+}
+
 }  // namespace

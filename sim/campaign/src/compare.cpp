@@ -176,6 +176,59 @@ std::vector<std::string> profiles_in_checks(const Scenario& s) {
   return out;
 }
 
+std::optional<Error> check_metric_paths(const Scenario& s) {
+  // every group present: the keys any run may write
+  Summary all;
+  all.model = ModelSummary{};
+  all.model->closed_loop = ClosedLoopSummary{};
+  all.path = PathMetrics{};
+  all.planner = PlannerSummary{};
+  all.shaper = ShaperSummary{};
+  all.measured_jerk = MeasuredJerk{};
+  all.disturbances = DisturbanceSummary{};
+  all.vibration = VibrationSummary{};
+  const nlohmann::ordered_json root = to_json(all);
+  const std::string src = s.path.empty() ? s.name : s.path;
+  auto check = [&](const std::string& path, int line) -> std::optional<Error> {
+    if (path == "move_time" || path == "cycle_time") return std::nullopt;
+    const nlohmann::ordered_json* node = &root;
+    std::string walked;
+    std::stringstream ss(path);
+    for (std::string part; std::getline(ss, part, '.');) {
+      const std::string key = part.substr(0, part.find('['));
+      if (node->is_null()) return std::nullopt;  // an optional group: its keys are not known here
+      if (!node->is_object() || !node->contains(key)) {
+        std::string m = src + ":" + std::to_string(line) + ": " + path + ": '" + key + "' is not a key of ";
+        m += walked.empty() ? "summary.json" : walked;
+        if (node->is_object()) {
+          m += " (it has:";
+          for (const auto& item : node->items()) m += " " + item.key();
+          m += ")";
+        }
+        if (walked.empty()) m += "; the comparison's own columns are move_time, cycle_time";
+        return Error{m};
+      }
+      node = &(*node)[key];
+      walked += (walked.empty() ? "" : ".") + key;
+    }
+    if (node->is_string() || node->is_object()) {
+      std::string m = src + ":" + std::to_string(line) + ": " + path + ": not a number (";
+      m += node->is_string() ? "text)" : "a group)";
+      return Error{m};
+    }
+    return std::nullopt;
+  };
+  for (const auto& c : s.checks) {
+    if (!c.metric.empty()) {
+      if (auto e = check(c.metric, c.line)) return e;
+    }
+    if (!c.compare.empty()) {
+      if (auto e = check(c.compare, c.line)) return e;
+    }
+  }
+  return std::nullopt;
+}
+
 std::vector<CheckResult> evaluate_checks(const Scenario& s, const Comparison& c) {
   std::vector<CheckResult> out;
   auto value = [&](const std::string& profile, const std::string& path) -> Result<std::optional<double>> {

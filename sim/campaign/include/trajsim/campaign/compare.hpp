@@ -56,6 +56,13 @@ struct CheckResult {
 /// Evaluates the scenario's checks on a comparison that ran every profile they name.
 std::vector<CheckResult> evaluate_checks(const Scenario& s, const Comparison& c);
 
+/// The scenario's checks whose metric path cannot name a number in any summary.json, found
+/// before anything runs (`check`, `compare`): each path is walked, its indices aside, through
+/// a summary with every optional group present; a key missing there (the error lists the
+/// keys that exist) or a text field is an error naming the file, the line and the path. A
+/// path into a group that is null in every template (the faults' optional parts) is accepted.
+std::optional<Error> check_metric_paths(const Scenario& s);
+
 /// The profiles a scenario's checks name, in first-mention order.
 std::vector<std::string> profiles_in_checks(const Scenario& s);
 
