@@ -435,7 +435,7 @@ Result<TuneOutcome> run_tune(const Scenario& s, const TuneOptions& options) {
   }
   // and the seeds: where a joint's acceleration time (k_a) or jerk time (k_j, the S-curve)
   // is a whole number of periods of the design mode, the zeros of an undamped mode's residual
-  // (docs/ARCHITECTURE.md "Tuner"); a grid coarser than the residual's oscillation misses them
+  // (docs/ARCHITECTURE.md "Tuner files"); a grid coarser than the residual's oscillation misses them
   std::vector<std::pair<std::size_t, std::array<double, 2>>> seeds;
   if (out.design) {
     const double zeta = out.design->damping_ratio;
