@@ -1,6 +1,7 @@
 #include "trajsim/campaign/run_scenario.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -486,6 +487,15 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
   auto traj = path_plan ? Result<planners::JointTrajectory>(path_plan->trajectory)
                         : plan_scenario(s, *robot, profile, modes);
   if (!traj) return traj.error();
+  // the tracking metrics are sampled at the control period: a period near the move's length
+  // leaves them a sample or two (a zero tracking error that measured nothing)
+  if (s.control_period * kMinMoveSamples > traj->duration()) {
+    char move[32];
+    std::snprintf(move, sizeof move, "%.4g", traj->duration());
+    return Error{where(s) + ": control_period: " + format_number(s.control_period) + " s gives fewer than " +
+                 std::to_string(kMinMoveSamples) + " control samples over the " + move + " s move (" + profile +
+                 "); the tracking error would go unmeasured"};
+  }
   // the shaper the plan used, for summary.json (the plan succeeded: so does this)
   std::optional<planners::Shaper> shaper;
   if (auto name = parse_profile_name(profile)) {

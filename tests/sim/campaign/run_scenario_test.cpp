@@ -170,6 +170,23 @@ TEST(RunScenarioTest, BadInputWritesNothing) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+TEST(RunScenarioTest, AControlPeriodNearTheMoveLengthIsRefused) {
+  // #16 class 9: a control period longer than the move recorded one sample and reported a zero
+  // tracking error; fewer than kMinMoveSamples samples over the move are refused, before any file
+  Scenario s = ur5_short();
+  auto plan = plan_scenario(s, Robot::load(s.robot).value(), "quintic");
+  ASSERT_TRUE(plan) << plan.error().message;
+  s.timestep = plan->duration() / 4;  // the physics step may not exceed the control period
+  s.control_period = plan->duration() / 4;
+  const std::string out = temp_dir("coarse_control");
+  auto r = run_scenario(s, "quintic", out);
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("control_period: "), std::string::npos) << r.error().message;
+  EXPECT_NE(r.error().message.find("gives fewer than 10 control samples over the"), std::string::npos)
+      << r.error().message;
+  EXPECT_FALSE(std::filesystem::exists(out + "/summary.json"));
+}
+
 TEST(RunScenarioTest, AnUnstableRunIsReportedNotHidden) {
   // the SCARA with unlimited motors under an absurdly stiff PD at a coarse step: the
   // discrete loop diverges (kp h^2 / inertia >> 1); the run ends early with ok = false

@@ -63,6 +63,10 @@ Result<planners::JointTrajectory> plan_scenario(const Scenario& s, const Robot& 
 /// segments (5-point Gauss–Legendre: exact to degree 9, septics' jerk squared is 8).
 std::vector<double> jerk_squared_integral(const planners::JointTrajectory& traj);
 
+/// The fewest control samples a move may have (run_scenario refuses a control_period longer
+/// than the move / this): fewer leave the tracking metrics nothing to measure.
+inline constexpr int kMinMoveSamples = 10;
+
 /// What one run produced.
 struct RunReport {
   Summary summary;         //!< also written to <out_dir>/summary.json
