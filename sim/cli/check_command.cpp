@@ -69,6 +69,7 @@ int run_check(const CheckOptions& o) {
     if (!s) return fail("check", s.error());
     // a metric no summary has is bad input (exit 2), found before anything runs, not a failed check
     if (auto e = sim::check_metric_paths(*s)) return fail("check", *e);
+    if (auto e = sim::check_check_profiles(*s)) return fail("check", *e);
     scenarios.push_back(std::move(s).value());
   }
   std::ostringstream junit;

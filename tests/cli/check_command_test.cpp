@@ -107,13 +107,18 @@ TEST(CheckCommandTest, AnUnknownMetricIsBadInputFoundBeforeAnyRun) {
       {"metric: settling.nonsense", "settling.nonsense: 'nonsense' is not a key of settling (it has: settled time"},
       {"metric: setling.time", "setling.time: 'setling' is not a key of summary.json (it has: scenario"},
       {"metric: profile", "profile: not a number (text)"},
-      {"compare: torque", "torque: not a number (a group)"}};
+      {"compare: torque", "torque: not a number (a group)"},
+      {"metric: settling.time\n    profile: scurvy",
+       "checks: profile: 'scurvy' is not a point-to-point profile (cubic"}};
   for (const auto& [check, expected] : cases) {
     SCOPED_TRACE(check);
     const std::string file = dir + "/s.yaml";
-    std::string body = std::string(check).rfind("compare", 0) == 0
-                           ? "checks:\n  - " + std::string(check) + "\n    lower: scurve\n    than: quintic\n"
-                           : "checks:\n  - " + std::string(check) + "\n    profile: scurve\n    max: 1\n";
+    const std::string spec(check);
+    std::string body = spec.rfind("compare", 0) == 0
+                           ? "checks:\n  - " + spec + "\n    lower: scurve\n    than: quintic\n"
+                       : spec.find("profile:") != std::string::npos
+                           ? "checks:\n  - " + spec + "\n    max: 1\n"
+                           : "checks:\n  - " + spec + "\n    profile: scurve\n    max: 1\n";
     std::ofstream(file) << text << body;
     expect_refused("check " + file + " --out " + dir + "/out", expected, dir + "/out");
   }

@@ -229,6 +229,30 @@ std::optional<Error> check_metric_paths(const Scenario& s) {
   return std::nullopt;
 }
 
+std::optional<Error> check_check_profiles(const Scenario& s) {
+  const std::string src = s.path.empty() ? s.name : s.path;
+  auto check = [&](const std::string& key, const std::string& profile, int line) -> std::optional<Error> {
+    if (profile.empty()) return std::nullopt;
+    auto name = parse_profile_name(profile);
+    if (!name) return Error{src + ":" + std::to_string(line) + ": checks: " + key + ": " + name.error().message};
+    const bool known = s.cartesian ? planners::path_family_from_name(name->family).has_value()
+                                   : planners::family_from_name(name->family).has_value();
+    if (known) return std::nullopt;
+    std::string m = src + ":" + std::to_string(line) + ": checks: " + key + ": '" + profile + "' is not a ";
+    m += s.cartesian ? "via-point profile (" + planners::path_family_names(", ")
+                     : "point-to-point profile (" + planners::family_names(", ");
+    m += ")";
+    return Error{m};
+  };
+  for (const auto& c : s.checks) {
+    for (const auto& [key, profile] :
+         {std::pair<const char*, const std::string*>{"profile", &c.profile}, {"lower", &c.lower}, {"than", &c.than}}) {
+      if (auto e = check(key, *profile, c.line)) return e;
+    }
+  }
+  return std::nullopt;
+}
+
 std::vector<CheckResult> evaluate_checks(const Scenario& s, const Comparison& c) {
   std::vector<CheckResult> out;
   auto value = [&](const std::string& profile, const std::string& path) -> Result<std::optional<double>> {

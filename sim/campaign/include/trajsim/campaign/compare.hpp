@@ -63,6 +63,12 @@ std::vector<CheckResult> evaluate_checks(const Scenario& s, const Comparison& c)
 /// path into a group that is null in every template (the faults' optional parts) is accepted.
 std::optional<Error> check_metric_paths(const Scenario& s);
 
+/// The scenario's checks whose `profile`, `lower` or `than` is not a profile of the scenario's
+/// kind (point-to-point families for a start/goal scenario, via-point ones for a path scenario;
+/// either may carry a `+shaper`): an error naming the file, the check's line, its key and the
+/// profiles there are, before anything runs (it blamed profile.type after the earlier runs).
+std::optional<Error> check_check_profiles(const Scenario& s);
+
 /// The profiles a scenario's checks name, in first-mention order.
 std::vector<std::string> profiles_in_checks(const Scenario& s);
 
