@@ -20,6 +20,7 @@ namespace fs = std::filesystem;
 using trajsim::testing::read;
 using trajsim::testing::source_dir;
 
+using trajsim::testing::expect_refused;
 using trajsim::testing::run_command;
 
 std::string bin() { return TRAJSIM_BIN; }
@@ -78,23 +79,12 @@ TEST(CheckCommandTest, ChecksReadTheComparisonColumns) {
   EXPECT_NE(r.out.find(expect), std::string::npos) << expect << "\n" << r.out;
 }
 
-// #16 class 8/9: flags that were accepted, or checked only after every simulation, exit 2 with
-// one line before anything runs or is written
-void expect_refused(const std::string& args, const std::string& expected, const std::string& out) {
-  SCOPED_TRACE(args);
-  auto r = run_command(bin() + " " + args);
-  EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_NE(r.err.find(expected), std::string::npos) << "expected: " << expected << "\n     got: " << r.err;
-  EXPECT_FALSE(std::filesystem::exists(out)) << "something was written";
-}
-
 TEST(CheckCommandTest, AJunitFileThatCannotBeWrittenIsRefusedBeforeAnyRun) {
   const std::string out = ::testing::TempDir() + "/trajsim_check_refused";
   const std::string pd = source_dir() + "/scenarios/regression/ur5_pd.yaml --out " + out;
-  expect_refused("check " + pd + " --junit /nonexistent/x.xml",
+  expect_refused(bin() + " check " + pd + " --junit /nonexistent/x.xml",
                  "--junit /nonexistent/x.xml: /nonexistent is not a directory", out);
-  expect_refused("check " + pd + " --junit " + ::testing::TempDir(), ": a directory", out);
+  expect_refused(bin() + " check " + pd + " --junit " + ::testing::TempDir(), ": a directory", out);
 }
 
 TEST(CheckCommandTest, AnUnknownMetricIsBadInputFoundBeforeAnyRun) {
@@ -120,7 +110,7 @@ TEST(CheckCommandTest, AnUnknownMetricIsBadInputFoundBeforeAnyRun) {
                            ? "checks:\n  - " + spec + "\n    max: 1\n"
                            : "checks:\n  - " + spec + "\n    profile: scurve\n    max: 1\n";
     std::ofstream(file) << text << body;
-    expect_refused("check " + file + " --out " + dir + "/out", expected, dir + "/out");
+    expect_refused(bin() + " check " + file + " --out " + dir + "/out", expected, dir + "/out");
   }
   // what the shipped checks use is accepted: indices, the closed-loop modes, the comparison's columns
   std::ofstream(dir + "/ok.yaml") << text

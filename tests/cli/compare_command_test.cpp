@@ -21,6 +21,7 @@ namespace fs = std::filesystem;
 using trajsim::testing::source_dir;
 using trajsim::testing::read;
 
+using trajsim::testing::expect_refused;
 using trajsim::testing::run_command;
 
 std::string bin() { return TRAJSIM_BIN; }
@@ -178,27 +179,17 @@ TEST(CompareCommandTest, SweepRunsOnTheSweepEngineWithOneComparisonPerValue) {
   }
 }
 
-// #16 class 8/9: flags that were accepted, or checked only after every simulation, exit 2 with
-// one line before anything runs or is written
-void expect_refused(const std::string& args, const std::string& expected, const std::string& out) {
-  SCOPED_TRACE(args);
-  auto r = run_command(bin() + " " + args);
-  EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_NE(r.err.find(expected), std::string::npos) << "expected: " << expected << "\n     got: " << r.err;
-  EXPECT_FALSE(std::filesystem::exists(out)) << "something was written";
-}
-
 TEST(CompareCommandTest, DuplicateProfilesSweepValuesAndBadWeightsAreRefusedFirst) {
   const std::string base = ::testing::TempDir() + "/trajsim_compare_refused_";
   const std::string scara = source_dir() + "/scenarios/scara_p2p.yaml";
-  expect_refused("compare " + scara + " --profiles scurve,quintic,scurve --out " + base + "dup",
+  expect_refused(bin() + " compare " + scara + " --profiles scurve,quintic,scurve --out " + base + "dup",
                  "--profiles: 'scurve' is given twice", base + "dup");
-  expect_refused("compare " + scara + " --sweep hold=1,2,1 --out " + base + "sweep",
+  expect_refused(bin() + " compare " + scara + " --sweep hold=1,2,1 --out " + base + "sweep",
                  "--sweep hold: the value 1 is given twice", base + "sweep");
   for (const char* w : {"nan", "-1", "0,inf"}) {
-    expect_refused("compare " + source_dir() + "/scenarios/omega_ur5.yaml --pareto " + w + " --out " + base + "pareto",
-                   "a jerk weight W_J must be a finite number >= 0", base + "pareto");
+    expect_refused(
+        bin() + " compare " + source_dir() + "/scenarios/omega_ur5.yaml --pareto " + w + " --out " + base + "pareto",
+        "a jerk weight W_J must be a finite number >= 0", base + "pareto");
   }
 }
 

@@ -21,6 +21,7 @@ namespace fs = std::filesystem;
 using trajsim::testing::source_dir;
 using trajsim::testing::read;
 
+using trajsim::testing::expect_refused;
 using trajsim::testing::run_command;
 
 std::string bin() { return TRAJSIM_BIN; }
@@ -126,24 +127,13 @@ TEST(RunCommandTest, OmegaRunPrintsThePathAndOptimizer) {
   EXPECT_EQ(j["planner"]["peak_jerk"].size(), 6u);
 }
 
-// #16 class 8/9: flags that were accepted, or checked only after every simulation, exit 2 with
-// one line before anything runs or is written
-void expect_refused(const std::string& args, const std::string& expected, const std::string& out) {
-  SCOPED_TRACE(args);
-  auto r = run_command(bin() + " " + args);
-  EXPECT_EQ(r.status, 2);
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_NE(r.err.find(expected), std::string::npos) << "expected: " << expected << "\n     got: " << r.err;
-  EXPECT_FALSE(std::filesystem::exists(out)) << "something was written";
-}
-
 TEST(RunCommandTest, RenderFlagsOutOfRangeAreRefused) {
   const std::string out = ::testing::TempDir() + "/trajsim_run_refused";
   const std::string ur5 = source_dir() + "/scenarios/ur5_p2p.yaml --render --out " + out;
-  expect_refused("run " + ur5 + " --fps 0", "--fps 0: must be in (0, 1000]", out);  // was: silently 30
-  expect_refused("run " + ur5 + " --size 4294967360x64", "--size 4294967360x64: expected WIDTHxHEIGHT", out);
-  expect_refused("run " + ur5 + " --size -64x64", "--size -64x64: expected WIDTHxHEIGHT", out);
-  expect_refused("run " + ur5 + " --size 642x479", "width and height must be even", out);
+  expect_refused(bin() + " run " + ur5 + " --fps 0", "--fps 0: must be in (0, 1000]", out);  // was: silently 30
+  expect_refused(bin() + " run " + ur5 + " --size 4294967360x64", "--size 4294967360x64: expected WIDTHxHEIGHT", out);
+  expect_refused(bin() + " run " + ur5 + " --size -64x64", "--size -64x64: expected WIDTHxHEIGHT", out);
+  expect_refused(bin() + " run " + ur5 + " --size 642x479", "width and height must be even", out);
 }
 
 }  // namespace
