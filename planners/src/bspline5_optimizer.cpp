@@ -191,6 +191,21 @@ const char* status_name(nlopt::result r) {
   }
 }
 
+// one SLSQP run from x (x becomes its result), and how it stopped: NLopt reports some stops
+// by exceptions
+std::string run_slsqp(nlopt::opt& opt, std::vector<double>& x) {
+  double f_opt = 0;
+  try {
+    return status_name(opt.optimize(x, f_opt));
+  } catch (const nlopt::roundoff_limited&) {
+    return "roundoff limited";
+  } catch (const nlopt::forced_stop&) {
+    return "forced stop";
+  } catch (const std::runtime_error& e) {
+    return std::string("failure: ") + e.what();
+  }
+}
+
 std::string joint_field(const char* name, size_t j) { return std::string(name) + " joint " + std::to_string(j); }
 
 // input checks, then the problem with tightened limits
@@ -355,16 +370,7 @@ Result<BSpline5Optimum> optimize_bspline5(const std::vector<std::vector<double>>
     opt.set_xtol_rel(options.relative_tolerance);
     opt.set_ftol_rel(options.relative_tolerance * 1e-2);
     opt.set_maxeval(options.max_evaluations - evaluations);
-    double f_opt = 0;
-    try {
-      status = status_name(opt.optimize(x, f_opt));
-    } catch (const nlopt::roundoff_limited&) {
-      status = "roundoff limited";
-    } catch (const nlopt::forced_stop&) {
-      status = "forced stop";
-    } catch (const std::runtime_error& e) {
-      status = std::string("failure: ") + e.what();
-    }
+    status = run_slsqp(opt, x);
     evaluations += ev.evaluations;
     solves = ev.solves;
     // the returned point if feasible, else the best feasible point visited (the start is one)
@@ -387,12 +393,24 @@ namespace {
 // The max-jerk problem's view: x = (h / h_start, s / s_start), s the epigraph variable of the
 // largest |interior jerk control point|; constraints (d / s)^2 - 1 <= 0 per jerk control point,
 // then the limits' (evaluate); sum h = T apart (sum_constraint_cb).
+// the interior jerk control points of every joint, joint by joint (the first and last are the
+// end conditions, fixed)
+std::vector<double> interior_jerk(const BSpline5& s) {
+  const Eigen::MatrixXd d = s.derivative_control_points(3);
+  std::vector<double> jerk;
+  for (Eigen::Index j = 0; j < d.cols(); ++j) {
+    for (Eigen::Index i = 1; i + 1 < d.rows(); ++i) jerk.push_back(d(i, j));
+  }
+  return jerk;
+}
+
 struct MaxJerkEvaluator {
   const Problem* problem = nullptr;
   std::vector<double> scale;  // n + 1
   int solves = 0, evaluations = 0;
   std::vector<double> x_last;
   std::vector<double> constraints;  // the jerk bounds', then the limits'
+  std::vector<double> jerk_last;    // the interior jerk control points at x_last
   bool have_gradient = false;
   std::vector<std::vector<double>> grad;  // constraints x (n + 1)
 
@@ -406,27 +424,24 @@ struct MaxJerkEvaluator {
   std::pair<std::vector<double>, std::vector<double>> raw(const std::vector<double>& h) {
     ++solves;
     const BSpline5 s = detail::solve_bspline5(times_of(h), problem->points, problem->start, problem->end);
-    const Eigen::MatrixXd d = s.derivative_control_points(3);
-    std::vector<double> jerk;
-    for (Eigen::Index j = 0; j < d.cols(); ++j) {
-      for (Eigen::Index i = 1; i + 1 < d.rows(); ++i) jerk.push_back(d(i, j));
-    }
-    return {jerk, evaluate(*problem, h, solves).constraints};
+    return {interior_jerk(s), evaluate(*problem, h, solves).constraints};
   }
   void at(const std::vector<double>& x, bool gradient) {
     const double s = x[n()] * scale[n()];
     if (x != x_last) {
       x_last = x;
       have_gradient = false;
-      const auto [jerk, limits] = raw(h_of(x));
+      auto [jerk, limits] = raw(h_of(x));
       constraints.clear();
       for (double d : jerk) constraints.push_back((d / s) * (d / s) - 1);
       constraints.insert(constraints.end(), limits.begin(), limits.end());
+      jerk_last = std::move(jerk);
     }
     if (gradient && !have_gradient) {
       // central differences in h (one pair of solves per interval); analytic in s
       std::vector<double> h = h_of(x);
-      const auto [jerk, limits] = raw(h);
+      const std::vector<double>& jerk = jerk_last;
+      const size_t limits = constraints.size() - jerk.size();
       grad.assign(constraints.size(), std::vector<double>(n() + 1, 0.0));
       for (size_t k = 0; k < n(); ++k) {
         const double hk = h[k], step = kFdStep * hk;
@@ -439,7 +454,7 @@ struct MaxJerkEvaluator {
         for (size_t i = 0; i < jerk.size(); ++i) {
           grad[i][k] = 2 * jerk[i] / (s * s) * (up.first[i] - down.first[i]) * f;
         }
-        for (size_t i = 0; i < limits.size(); ++i) grad[jerk.size() + i][k] = (up.second[i] - down.second[i]) * f;
+        for (size_t i = 0; i < limits; ++i) grad[jerk.size() + i][k] = (up.second[i] - down.second[i]) * f;
       }
       for (size_t i = 0; i < jerk.size(); ++i) grad[i][n()] = -2 * jerk[i] * jerk[i] / (s * s * s) * scale[n()];
       have_gradient = true;
@@ -488,11 +503,9 @@ double sum_constraint_cb(const std::vector<double>& x, std::vector<double>& grad
 // the largest |interior jerk control point| at h
 double jerk_bound(const Problem& p, const std::vector<double>& h, int& solves) {
   ++solves;
-  const BSpline5 s = detail::solve_bspline5(times_of(h), p.points, p.start, p.end);
-  const Eigen::MatrixXd d = s.derivative_control_points(3);
   double m = 0;
-  for (Eigen::Index j = 0; j < d.cols(); ++j) {
-    for (Eigen::Index i = 1; i + 1 < d.rows(); ++i) m = std::max(m, std::abs(d(i, j)));
+  for (double d : interior_jerk(detail::solve_bspline5(times_of(h), p.points, p.start, p.end))) {
+    m = std::max(m, std::abs(d));
   }
   return m;
 }
@@ -573,16 +586,7 @@ Result<BSpline5Optimum> optimize_bspline5_max_jerk(const std::vector<std::vector
     opt.set_xtol_rel(options.relative_tolerance);
     opt.set_ftol_rel(options.relative_tolerance * 1e-2);
     opt.set_maxeval(options.max_evaluations - evaluations);
-    double f_opt = 0;
-    try {
-      status = status_name(opt.optimize(x, f_opt));
-    } catch (const nlopt::roundoff_limited&) {
-      status = "roundoff limited";
-    } catch (const nlopt::forced_stop&) {
-      status = "forced stop";
-    } catch (const std::runtime_error& e) {
-      status = std::string("failure: ") + e.what();
-    }
+    status = run_slsqp(opt, x);
     evaluations += ev.evaluations;
     solves = ev.solves;
     // the result put back on sum h = T exactly (SLSQP holds the equality to its tolerance),
