@@ -78,7 +78,7 @@ int run_tune_command(const TuneCliOptions& o) {
   std::printf("tune %s: %zu points, %zu runs, %d rounds, %.1f s\n", r->scenario.c_str(), r->history.size(), r->runs,
               r->rounds, r->wall_s);
   std::printf("best: %s k_a %.4f", w.profile.c_str(), w.amax_scale);
-  if (w.profile.rfind("scurve", 0) == 0) std::printf(" k_j %.4f", w.jmax_scale);
+  if (sim::tune_uses_jerk(w.profile)) std::printf(" k_j %.4f", w.jmax_scale);
   if (w.cycle_time) {
     std::printf(": move %.4f s + settling %.4f s = cycle %.4f s\n", w.move_time, *w.settling_time, *w.cycle_time);
   } else {

@@ -24,24 +24,24 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::ordered_json;
 
-// the shortest of %.15g / %.17g that reads back as the same double
-std::string num(double v) { return format_number(v); }
-
 std::string fixed_text(double v, int digits) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
   return buf;
 }
 
-std::string list_text(const std::vector<double>& v) {
-  std::string s = "[";
+// the numbers joined by `separator`, each the shortest text that reads back as the same double
+std::string joined(const std::vector<double>& v, const char* separator) {
+  std::string s;
   for (std::size_t i = 0; i < v.size(); ++i) {
-    if (i) s += ", ";
-    s += num(v[i]);
+    if (i) s += separator;
+    s += format_number(v[i]);
   }
-  s += "]";
   return s;
 }
+
+// a YAML flow list: "[1, 2.5]"
+std::string list_text(const std::vector<double>& v) { return "[" + joined(v, ", ") + "]"; }
 
 Result<double> parse_number(const std::string& text, const std::string& what) {
   char* end = nullptr;
@@ -151,6 +151,11 @@ std::vector<std::string> default_tune_profiles() {
   return out;
 }
 
+bool tune_uses_jerk(const std::string& profile) {
+  auto p = parse_profile_name(profile);
+  return p && p->family == planners::name(planners::Family::scurve);
+}
+
 bool tune_better(const TunePoint& a, const TunePoint& b) {
   auto cls = [](const TunePoint& p) { return !p.feasible ? 2 : p.settled ? 0 : 1; };
   auto value = [&](const TunePoint& p) {
@@ -172,7 +177,7 @@ Result<TuneOutcome> run_tune(const Scenario& s, const TuneOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   if (s.cartesian) return Error{where + ": tune: a path scenario; the tuner plans point-to-point moves"};
   if (s.profile.duration) {
-    return Error{where + ": profile.duration: fixed at " + num(*s.profile.duration) +
+    return Error{where + ": profile.duration: fixed at " + format_number(*s.profile.duration) +
                  " s; the tuner finds the move time from the limits (remove the key)"};
   }
   auto robot = Robot::load(s.robot);
@@ -201,7 +206,7 @@ Result<TuneOutcome> run_tune(const Scenario& s, const TuneOptions& options) {
     Candidate c;
     c.profile = n;
     c.shaped = p->shaper.has_value();
-    c.jerk = p->family == "scurve";
+    c.jerk = tune_uses_jerk(n);
     if (!options.amax.fixed()) c.factors.push_back(0);
     if (c.jerk && !options.jmax.fixed()) c.factors.push_back(1);
     cands.push_back(c);
@@ -227,7 +232,7 @@ Result<TuneOutcome> run_tune(const Scenario& s, const TuneOptions& options) {
       return Error{"--robust: " + key + ": the tuner sets it (the candidates, their limits and the shaper design)"};
     }
     for (double v : options.robust->values) {
-      if (auto e = with_override(s, options.robust->key, num(v)); !e) {
+      if (auto e = with_override(s, options.robust->key, format_number(v)); !e) {
         return Error{"--robust: " + e.error().message};
       }
     }
@@ -290,8 +295,8 @@ Result<TuneOutcome> run_tune(const Scenario& s, const TuneOptions& options) {
   if (need_jerk) axes.push_back({"profile.jmax", 0, {}});
   if (out.design) axes.push_back({"profile.shaper", 0, {}});
   if (options.robust) axes.push_back({options.robust->key, 0, {}});
-  const std::string design_text = out.design ? "[{frequency_hz: " + num(out.design->natural_frequency) +
-                                                   ", damping_ratio: " + num(out.design->damping_ratio) + "}]"
+  const std::string design_text = out.design ? "[{frequency_hz: " + format_number(out.design->natural_frequency) +
+                                                   ", damping_ratio: " + format_number(out.design->damping_ratio) + "}]"
                                              : "";
   const std::size_t cases = options.robust ? options.robust->values.size() : 1;
 
@@ -353,7 +358,7 @@ Result<TuneOutcome> run_tune(const Scenario& s, const TuneOptions& options) {
         run.values = {p.profile, list_text(p.amax)};
         if (need_jerk) run.values.push_back(list_text(p.jmax));
         if (out.design) run.values.push_back(design_text);
-        if (options.robust) run.values.push_back(num(options.robust->values[k2]));
+        if (options.robust) run.values.push_back(format_number(options.robust->values[k2]));
         p.runs.push_back((fs::path("rounds") / round_name / "runs" / id).string());
         plan.runs.push_back(run);
       }
@@ -620,7 +625,7 @@ Result<TuneOutcome> run_tune(const Scenario& s, const TuneOptions& options) {
   // best.yaml: the scenario with the winner's profile; its robot relative to out_dir
   const TunePoint& w = out.history[out.overall];
   std::vector<std::pair<std::string, std::string>> ov{{"profile.type", w.profile}, {"profile.amax", list_text(w.amax)}};
-  if (w.profile.rfind("scurve", 0) == 0) ov.emplace_back("profile.jmax", list_text(w.jmax));
+  if (tune_uses_jerk(w.profile)) ov.emplace_back("profile.jmax", list_text(w.jmax));
   if (out.design) ov.emplace_back("profile.shaper", design_text);
   auto tuned = with_overrides(s, ov);
   if (!tuned) return Error{"tune: the best point's scenario: " + tuned.error().message};
@@ -632,10 +637,10 @@ Result<TuneOutcome> run_tune(const Scenario& s, const TuneOptions& options) {
   em << root;
   std::ostringstream best_yaml;
   best_yaml << "# " << s.name << ", tuned by `trajsim tune` for the least cycle time (move + settling within "
-            << num(s.band) << " m)\n# " << w.profile << ": k_a = " << num(w.amax_scale);
-  if (w.profile.rfind("scurve", 0) == 0) best_yaml << ", k_j = " << num(w.jmax_scale);
-  best_yaml << "; move " << num(w.move_time) << " s";
-  if (w.cycle_time) best_yaml << ", cycle " << num(*w.cycle_time) << " s";
+            << format_number(s.band) << " m)\n# " << w.profile << ": k_a = " << format_number(w.amax_scale);
+  if (tune_uses_jerk(w.profile)) best_yaml << ", k_j = " << format_number(w.jmax_scale);
+  best_yaml << "; move " << format_number(w.move_time) << " s";
+  if (w.cycle_time) best_yaml << ", cycle " << format_number(*w.cycle_time) << " s";
   best_yaml << " (" << out.runs << " runs; tune.md has the search)\n" << em.c_str() << "\n";
 
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -655,16 +660,7 @@ Result<TuneOutcome> run_tune(const Scenario& s, const TuneOptions& options) {
 
 namespace {
 
-std::string opt(const std::optional<double>& v) { return v ? num(*v) : ""; }
-
-std::string joined(const std::vector<double>& v) {
-  std::string s;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    if (i) s += ';';
-    s += num(v[i]);
-  }
-  return s;
-}
+std::string opt(const std::optional<double>& v) { return v ? format_number(*v) : ""; }
 
 ordered_json point_json(const TunePoint& p) {
   ordered_json j;
@@ -709,10 +705,11 @@ std::string tune_history_csv(const TuneOutcome& t) {
       if (!runs.empty()) runs += ';';
       runs += r;
     }
-    os << p.index << ',' << p.round << ',' << p.profile << ',' << num(p.amax_scale) << ',' << num(p.jmax_scale) << ','
-       << joined(p.amax) << ',' << joined(p.jmax) << ',' << (p.feasible ? 1 : 0) << ',' << (p.settled ? 1 : 0) << ','
-       << num(p.move_time) << ',' << opt(p.settling_time) << ',' << opt(p.cycle_time) << ',' << num(p.residual) << ','
-       << num(p.peak_torque_fraction) << ',' << num(p.saturated_time) << ',' << runs << '\n';
+    os << p.index << ',' << p.round << ',' << p.profile << ',' << format_number(p.amax_scale) << ','
+       << format_number(p.jmax_scale) << ',' << joined(p.amax, ";") << ',' << joined(p.jmax, ";") << ','
+       << (p.feasible ? 1 : 0) << ',' << (p.settled ? 1 : 0) << ',' << format_number(p.move_time) << ','
+       << opt(p.settling_time) << ',' << opt(p.cycle_time) << ',' << format_number(p.residual) << ','
+       << format_number(p.peak_torque_fraction) << ',' << format_number(p.saturated_time) << ',' << runs << '\n';
   }
   return os.str();
 }
@@ -722,8 +719,9 @@ std::string tune_pareto_csv(const TuneOutcome& t) {
   os << "index,profile,amax_scale,jmax_scale,move_time,settling_time,cycle_time\n";
   for (std::size_t i : t.pareto) {
     const auto& p = t.history[i];
-    os << p.index << ',' << p.profile << ',' << num(p.amax_scale) << ',' << num(p.jmax_scale) << ',' << num(p.move_time)
-       << ',' << num(*p.settling_time) << ',' << num(*p.cycle_time) << '\n';
+    os << p.index << ',' << p.profile << ',' << format_number(p.amax_scale) << ',' << format_number(p.jmax_scale) << ','
+       << format_number(p.move_time) << ',' << format_number(*p.settling_time) << ',' << format_number(*p.cycle_time)
+       << '\n';
   }
   return os.str();
 }
@@ -737,11 +735,10 @@ std::string tune_markdown(const TuneOutcome& t) {
     }
     return s;
   };
-  auto jerk = [](const std::string& profile) { return profile.rfind("scurve", 0) == 0; };
   std::ostringstream os;
   os << "# Tune: " << t.scenario << "\n\n";
-  os << "The box: k_a (amax) in [" << num(t.amax_box.lo) << ", " << num(t.amax_box.hi)
-     << "], k_j (the S-curve's jmax) in [" << num(t.jmax_box.lo) << ", " << num(t.jmax_box.hi)
+  os << "The box: k_a (amax) in [" << format_number(t.amax_box.lo) << ", " << format_number(t.amax_box.hi)
+     << "], k_j (the S-curve's jmax) in [" << format_number(t.jmax_box.lo) << ", " << format_number(t.jmax_box.hi)
      << "] times the scenario's limits; \"(edge)\": the best "
      << "point lies on the box's edge, and a wider box may do better.\n";
   if (t.design) {
@@ -753,7 +750,7 @@ std::string tune_markdown(const TuneOutcome& t) {
   }
   if (t.robust) {
     os << "Robust: every point is judged on its worst case over " << t.robust->key << " =";
-    for (double v : t.robust->values) os << " " << num(v);
+    for (double v : t.robust->values) os << " " << format_number(v);
     os << " (the shapers designed on the scenario as given).\n";
   }
   os << t.history.size() << " points, " << t.runs << " runs (the probe included), " << t.rounds << " rounds.\n\n";
@@ -764,8 +761,9 @@ std::string tune_markdown(const TuneOutcome& t) {
     std::size_t n = 0;
     for (const auto& q : t.history) n += q.profile == t.profiles[c];
     os << "| " << t.profiles[c] << (t.best[c] == t.overall ? " **(best)**" : "") << " | "
-       << factor(p.amax_scale, t.amax_box) << " | " << (jerk(p.profile) ? factor(p.jmax_scale, t.jmax_box) : "-")
-       << " | " << fixed_text(p.move_time, 4) << " | ";
+       << factor(p.amax_scale, t.amax_box) << " | "
+       << (tune_uses_jerk(p.profile) ? factor(p.jmax_scale, t.jmax_box) : "-") << " | " << fixed_text(p.move_time, 4)
+       << " | ";
     if (!p.feasible) {
       os << "infeasible (saturated " << fixed_text(p.saturated_time, 4) << " s) | - | ";
     } else if (!p.settled) {
@@ -791,8 +789,8 @@ std::string tune_markdown(const TuneOutcome& t) {
   for (std::size_t i : t.pareto) {
     const auto& p = t.history[i];
     os << "| " << p.index << " | " << p.profile << " | " << fixed_text(p.amax_scale, 4) << " | "
-       << (jerk(p.profile) ? fixed_text(p.jmax_scale, 4) : "-") << " | " << fixed_text(p.move_time, 4) << " | "
-       << fixed_text(*p.settling_time, 4) << " | " << fixed_text(*p.cycle_time, 4) << " |\n";
+       << (tune_uses_jerk(p.profile) ? fixed_text(p.jmax_scale, 4) : "-") << " | " << fixed_text(p.move_time, 4)
+       << " | " << fixed_text(*p.settling_time, 4) << " | " << fixed_text(*p.cycle_time, 4) << " |\n";
   }
   return os.str();
 }

@@ -120,6 +120,9 @@ struct TunePoint {
   std::vector<std::string> runs;        //!< the case runs' directories, relative to out_dir
 };
 
+/// Whether the candidate's jmax is one of its factors (k_j): the S-curve, shaped or not.
+bool tune_uses_jerk(const std::string& profile);
+
 /// a before b in the tuner's order (see above).
 bool tune_better(const TunePoint& a, const TunePoint& b);
 
