@@ -39,7 +39,7 @@ function(trajsim_add_area name)
   set_property(GLOBAL APPEND PROPERTY TRAJSIM_INSTALLED_AREAS ${name})
 endfunction()
 
-trajsim_add_area(io SOURCES atomic_path.cpp subprocess.cpp input_file.cpp PUBLIC trajsim::planners)
+trajsim_add_area(io SOURCES atomic_path.cpp subprocess.cpp input_file.cpp directory_lock.cpp PUBLIC trajsim::planners)
 # trajsim/io/version.hpp: the project's version, from project(VERSION)
 configure_file(io/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/trajsim/io/version.hpp @ONLY)
 target_include_directories(trajsim_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
@@ -67,6 +67,7 @@ if(TRAJSIM_BUILD_SIM)
   find_package(HDF5 REQUIRED COMPONENTS C CXX)
   find_package(nlohmann_json 3 REQUIRED)
   find_package(Threads REQUIRED)
+  find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 (records/sha256.hpp)
   # rendering: OSMesa (headless OpenGL) and zlib (PNG); GLOBAL so bench/ can link it too
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET GLOBAL osmesa)
@@ -92,8 +93,8 @@ if(TRAJSIM_BUILD_SIM)
     PRIVATE trajsim::io urdfdom::urdfdom_model assimp::assimp)
   trajsim_add_area(physics SOURCES controller.cpp runner.cpp modal.cpp
     PUBLIC trajsim::model trajsim::metrics)
-  trajsim_add_area(records SOURCES h5_recorder.cpp summary.cpp results_table.cpp
-    PUBLIC trajsim::metrics nlohmann_json::nlohmann_json PRIVATE trajsim::io HDF5::HDF5)
+  trajsim_add_area(records SOURCES h5_recorder.cpp summary.cpp results_table.cpp sha256.cpp
+    PUBLIC trajsim::metrics trajsim::io nlohmann_json::nlohmann_json PRIVATE HDF5::HDF5 OpenSSL::Crypto)
   trajsim_add_area(campaign SOURCES run_scenario.cpp compare.cpp pareto.cpp parallel_sweep.cpp residual.cpp tune.cpp
     PUBLIC trajsim::physics trajsim::records trajsim::scenario nlohmann_json::nlohmann_json Threads::Threads
     PRIVATE trajsim::io yaml-cpp)

@@ -12,6 +12,7 @@ packages=(
   libassimp-dev            # sim: mesh conversion for the URDF importer
   libosmesa6-dev           # sim: off-screen rendering
   libhdf5-dev              # sim: run.h5 recording (C++ API)
+  libssl-dev               # sim: SHA-256 binding summary.json to run.h5, runs to their sweep
   libyaml-cpp-dev          # scenarios
   libcli11-dev             # the trajsim command line
   nlohmann-json3-dev       # summary.json, plan --json

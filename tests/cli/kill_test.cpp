@@ -1,8 +1,12 @@
 // SIGKILL in the middle of `trajsim run`: whenever the process dies, the final names
-// run.h5 and summary.json hold complete files only, either the ones that were there
-// before (intact) or the new run's (byte for byte what an uninterrupted run writes).
+// run.h5 and summary.json hold complete files only, and as a pair: the ones that were there
+// before (intact), or the new run's (byte for byte what an uninterrupted run writes), or, for
+// the instant the pair is being renamed, a run.h5 without summary.json (an incomplete run),
+// never one run's run.h5 beside another's summary.json (commit_with_record).
 // Files are written under temporary names and renamed when complete (atomic_path.hpp);
 // a killed process cannot clean up, so its temporaries may stay, under their own names.
+// And 8 runs started at once into one directory: one writer at a time (DirectoryLock), the
+// others refused with a message, the pair left consistent.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -13,9 +17,12 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
+#include <nlohmann/json.hpp>
 #include <thread>
 
 #include "support/files.hpp"
+#include "support/run_command.hpp"
 
 namespace {
 
@@ -85,7 +92,7 @@ TEST(KillTest, SigkillMidRunLeavesOnlyCompleteFilesUnderTheFinalNames) {
   // kills spread over the whole run, from its first milliseconds to past its end (as the
   // reference run paced it)
   constexpr int kKills = 16;
-  int killed = 0, kept_old = 0, got_new = 0, mid_write = 0;
+  int killed = 0, kept_old = 0, got_new = 0, mid_write = 0, between_renames = 0;
   for (int k = 0; k < kKills; ++k) {
     fs::remove_all(out);
     fs::create_directories(out);
@@ -99,14 +106,19 @@ TEST(KillTest, SigkillMidRunLeavesOnlyCompleteFilesUnderTheFinalNames) {
     killed += was_killed;
     SCOPED_TRACE("kill " + std::to_string(k) + " at " + std::to_string(wall * (k + 0.5) / (kKills - 2)) + " s of " +
                  std::to_string(wall) + " s");
-    // each final name: the old file intact, or the new one complete
+    // each final name: the old file intact, or the new one complete; the pair one run's
     ASSERT_TRUE(fs::exists(out / "run.h5"));
-    ASSERT_TRUE(fs::exists(out / "summary.json"));
-    const std::string h5 = read(out / "run.h5"), json = read(out / "summary.json");
+    const std::string h5 = read(out / "run.h5");
+    const bool has_json = fs::exists(out / "summary.json");
+    const std::string json = has_json ? read(out / "summary.json") : std::string();
     EXPECT_TRUE(h5 == old_h5 || h5 == new_h5)
         << "run.h5 is neither the old file nor the complete new one (" << h5.size() << " bytes; old " << old_h5.size()
         << ", new " << new_h5.size() << ")";
-    EXPECT_TRUE(json == old_json || json == new_json) << "summary.json is neither the old nor the new one";
+    if (has_json) {
+      EXPECT_TRUE((h5 == old_h5 && json == old_json) || (h5 == new_h5 && json == new_json))
+          << "run.h5 and summary.json are not one run's pair";
+    }
+    between_renames += !has_json;
     // a run that finished before its kill wrote both new files
     if (!was_killed) {
       EXPECT_EQ(h5, new_h5) << "a finished run left an old run.h5";
@@ -129,9 +141,61 @@ TEST(KillTest, SigkillMidRunLeavesOnlyCompleteFilesUnderTheFinalNames) {
   EXPECT_GE(mid_write, 1);
   EXPECT_GE(kept_old, 1);
   std::printf(
-      "SIGKILL: %d of %d runs killed, %d while writing; run.h5 kept old %d times; summary.json new %d times"
-      " (run %.2f s)\n",
-      killed, kKills, mid_write, kept_old, got_new, wall);
+      "SIGKILL: %d of %d runs killed, %d while writing, %d between the pair's renames; run.h5 kept old %d times;"
+      " summary.json new %d times (run %.2f s)\n",
+      killed, kKills, mid_write, between_renames, kept_old, got_new, wall);
+  fs::remove_all(dir);
+}
+
+TEST(KillTest, EightRunsStartedAtOnceIntoOneDirectoryTakeTurnsOrAreRefused) {
+  const fs::path dir = fs::path(::testing::TempDir()) / ("trajsim_concurrent_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path scenario = dir / "s.yaml", out = dir / "out";
+  write(scenario, scenario_with_hold("2.0"));
+  constexpr int kRuns = 8;
+  std::vector<pid_t> pids;
+  std::vector<fs::path> errs;
+  for (int i = 0; i < kRuns; ++i) {
+    errs.push_back(dir / ("err" + std::to_string(i)));
+    const pid_t pid = fork();
+    if (pid == 0) {
+      if (FILE* null = std::fopen("/dev/null", "w")) dup2(fileno(null), 1);
+      if (FILE* err = std::fopen(errs.back().c_str(), "w")) dup2(fileno(err), 2);
+      execl(TRAJSIM_BIN, TRAJSIM_BIN, "run", scenario.c_str(), "--out", out.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    pids.push_back(pid);
+  }
+  int ran = 0, refused = 0;
+  for (int i = 0; i < kRuns; ++i) {
+    const int status = wait_for(pids[i]);
+    ASSERT_TRUE(WIFEXITED(status));
+    const std::string err = read(errs[i]);
+    if (WEXITSTATUS(status) == 0) {
+      ++ran;
+    } else {
+      // refused: the one-line message naming the directory and the other writer
+      EXPECT_NE(err.find(out.string() + ": the output directory is being written by another trajsim process"),
+                std::string::npos)
+          << "exit " << WEXITSTATUS(status) << ": " << err;
+      ++refused;
+    }
+  }
+  EXPECT_GE(ran, 1);
+  EXPECT_EQ(ran + refused, kRuns);
+  // the pair left is one run's: summary.json records the run.h5 beside it
+  const auto summary = nlohmann::json::parse(read(out / "summary.json"));
+  const std::string h5 = read(out / "run.h5");
+  EXPECT_EQ(summary["record"]["run_h5_bytes"].get<std::size_t>(), h5.size());
+  const auto sum = trajsim::testing::run_command("sha256sum " + (out / "run.h5").string());
+  ASSERT_EQ(sum.status, 0) << sum.err;
+  EXPECT_EQ(sum.out.substr(0, 64), summary["record"]["run_h5_sha256"].get<std::string>());
+  for (const auto& entry : fs::directory_iterator(out)) {
+    const std::string name = entry.path().filename().string();
+    EXPECT_TRUE(name == "run.h5" || name == "summary.json") << "left behind: " << name;
+  }
+  std::printf("8 concurrent runs into one directory: %d ran, %d refused\n", ran, refused);
   fs::remove_all(dir);
 }
 

@@ -19,6 +19,7 @@ target_compile_definitions(layout_test PRIVATE TRAJSIM_DEFAULT_SOURCE_DIR="${PRO
 trajsim_sim_test(io atomic_path_test LIBS trajsim::io LABEL unit)
 trajsim_sim_test(io subprocess_test LIBS trajsim::io LABEL unit)
 trajsim_sim_test(io input_file_test LIBS trajsim::io LABEL unit)
+trajsim_sim_test(io directory_lock_test LIBS trajsim::io LABEL unit)
 
 trajsim_sim_test(scenario scenario_test LIBS trajsim::scenario LABEL unit)
 trajsim_sim_test(scenario sweep_plan_test LIBS trajsim::scenario LABEL unit)
@@ -47,6 +48,7 @@ trajsim_sim_test(physics oscillator_test LIBS trajsim::campaign LABEL physics)
 trajsim_sim_test(records h5_recorder_test LIBS trajsim::records LABEL unit)
 trajsim_sim_test(records summary_test LIBS trajsim::records LABEL unit)
 trajsim_sim_test(records results_table_test LIBS trajsim::records LABEL unit)
+trajsim_sim_test(records sha256_test LIBS trajsim::records LABEL unit)
 
 trajsim_sim_test(campaign run_scenario_test LIBS trajsim::campaign LABEL physics)
 trajsim_sim_test(campaign residual_test LIBS trajsim::campaign LABEL unit)

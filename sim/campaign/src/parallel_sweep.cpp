@@ -16,6 +16,8 @@
 #include "trajsim/campaign/compare.hpp"
 #include "trajsim/campaign/run_scenario.hpp"
 #include "trajsim/io/atomic_path.hpp"
+#include "trajsim/io/directory_lock.hpp"
+#include "trajsim/records/sha256.hpp"
 #include "trajsim/records/results_table.hpp"
 
 namespace trajsim::sim {
@@ -46,9 +48,10 @@ std::string values_label(const std::vector<SweepAxis>& axes, const SweepRun& run
   return s;
 }
 
-// the identity of a sweep (what merge and --resume compare) and the shard a directory holds
+// the identity of a sweep (what merge and --resume compare) and the shard a directory holds;
+// `robots`: robot_model_sha256 of the base scenario's robot, then of each grid.robot value's
 ordered_json plan_json(const std::string& name, const Scenario& base, const std::vector<SweepAxis>& axes,
-                       std::size_t runs, const Shard& shard) {
+                       std::size_t runs, const Shard& shard, const std::vector<std::string>& robots) {
   ordered_json j;
   j["sweep"] = name;
   j["scenario"] = base.name;
@@ -57,6 +60,7 @@ ordered_json plan_json(const std::string& name, const Scenario& base, const std:
   j["grid"] = ordered_json::array();
   for (const auto& a : axes) j["grid"].push_back({{"key", a.key}, {"values", a.values}});
   j["runs"] = runs;
+  j["robots_model_sha256"] = robots;
   j["shard"] = {{"index", shard.index}, {"count", shard.count}};
   return j;
 }
@@ -65,6 +69,32 @@ ordered_json plan_json(const std::string& name, const Scenario& base, const std:
 ordered_json identity(ordered_json j) {
   j.erase("shard");
   return j;
+}
+
+// the digest of a sweep's identity: every run's record.inputs_sha256 derives from it
+std::string plan_sha256(const ordered_json& plan) { return sha256_hex(identity(plan).dump()); }
+
+// a run's record.inputs_sha256 in a sweep: its plan's digest and its id (the id fixes the
+// profile and the grid values; the plan, the scenario text and the robots' models)
+std::string sweep_run_inputs_sha256(const std::string& plan_sha, const SweepRun& run) {
+  Sha256 h;
+  h.field("trajsim sweep run 1");
+  h.field(plan_sha);
+  h.field(run.id);
+  return h.hex();
+}
+
+// why a stored plan is not this sweep's, in words: what differs
+std::string plan_difference(const ordered_json& stored, const ordered_json& now) {
+  for (const char* key : {"sweep", "scenario", "profile", "scenario_text", "grid", "runs"}) {
+    if (stored.value(key, ordered_json()) != now.value(key, ordered_json())) {
+      return std::string("its ") + (std::string(key) == "scenario_text" ? "scenario text" : key) + " differs";
+    }
+  }
+  if (stored.value("robots_model_sha256", ordered_json()) != now.value("robots_model_sha256", ordered_json())) {
+    return "a robot's model changed since (its URDF, MJCF or meshes were edited)";
+  }
+  return "its plan.json differs";
 }
 
 // a plan.json read back
@@ -95,6 +125,7 @@ Result<StoredPlan> read_plan(const std::string& dir) {
     out.runs = expand_grid(out.axes, out.json.at("profile").get<std::string>());
     out.shard.index = out.json.at("shard").at("index").get<std::size_t>();
     out.shard.count = out.json.at("shard").at("count").get<std::size_t>();
+    out.json.at("robots_model_sha256").get<std::vector<std::string>>();  // present and a list of text
     if (out.runs.size() != out.json.at("runs").get<std::size_t>() || out.shard.count < 1 ||
         out.shard.index >= out.shard.count) {
       return Error{p.string() + ": inconsistent (run count or shard)"};
@@ -107,16 +138,26 @@ Result<StoredPlan> read_plan(const std::string& dir) {
 
 fs::path run_dir(const std::string& out_dir, const SweepRun& run) { return fs::path(out_dir) / "runs" / run.id; }
 
-// the run's row when its outputs are complete in dir: summary.json (written last) parses, run.h5 exists
-std::optional<SweepRow> complete_row(const std::string& out_dir, const SweepRun& run) {
+// the run's row when its outputs in dir are complete and are this plan's run: summary.json
+// (the pair's record, written last) parses, was made from `inputs` (the plan's digest for the
+// run), and the run.h5 beside it has the bytes and the SHA-256 it records. Else why not.
+Result<SweepRow> complete_row(const std::string& out_dir, const SweepRun& run, const std::string& inputs) {
   const fs::path dir = run_dir(out_dir, run);
-  std::error_code ec;
-  if (!fs::is_regular_file(dir / "run.h5", ec)) return std::nullopt;
   bool ok = false;
   const std::string text = read_text(dir / "summary.json", ok);
-  if (!ok) return std::nullopt;
+  if (!ok) return Error{"no summary.json"};
   auto parsed = parse_summary(text);
-  if (!parsed) return std::nullopt;
+  if (!parsed) return Error{"summary.json unreadable (" + parsed.error().message + ")"};
+  if (!parsed->record) return Error{"summary.json has no record (not written by this trajsim)"};
+  if (parsed->record->inputs_sha256 != inputs) {
+    return Error{"summary.json is of another run (its inputs digest is not this sweep's for " + run.id + ")"};
+  }
+  auto digest = file_sha256((dir / "run.h5").string());
+  if (!digest) return Error{"run.h5 missing or unreadable"};
+  if (digest->bytes != parsed->record->run_h5_bytes || digest->sha256 != parsed->record->run_h5_sha256) {
+    return Error{"run.h5 is not the one its summary.json records (" + std::to_string(digest->bytes) + " bytes, " +
+                 std::to_string(parsed->record->run_h5_bytes) + " recorded; truncated or replaced)"};
+  }
   SweepRow row;
   row.run = run;
   row.summary = ordered_json::parse(text);
@@ -124,14 +165,17 @@ std::optional<SweepRow> complete_row(const std::string& out_dir, const SweepRun&
   return row;
 }
 
-// a run's files in `from` linked (copied across file systems) into `to`, which holds only them after
+// a run's files in `from` linked (copied across file systems) into `to`, as one unit
+// (commit_with_record: summary.json last), so `to` holds a whole run, old or new, at any time
 std::optional<Error> link_run(const fs::path& from, const fs::path& to) {
   std::error_code ec;
-  fs::remove_all(to, ec);
   fs::create_directories(to, ec);
+  if (ec) return Error{to.string() + ": cannot create (" + ec.message() + ")"};
+  std::vector<AtomicPath> targets;
+  targets.reserve(std::size(kRunFiles));
   for (const char* f : kRunFiles) {
     // through a temporary name, so the final name only ever holds a whole file
-    AtomicPath target((to / f).string());
+    AtomicPath& target = targets.emplace_back((to / f).string());
     // a hard link never follows what is at its name; across file systems a copy, into a file
     // created exclusively (copy_file would follow a link planted at the name)
     fs::create_hard_link(from / f, target.temp_path(), ec);
@@ -147,9 +191,8 @@ std::optional<Error> link_run(const fs::path& from, const fs::path& to) {
     }
     if (ec)
       return Error{(to / f).string() + ": cannot link or copy from " + (from / f).string() + " (" + ec.message() + ")"};
-    if (auto e = target.commit()) return *e;
   }
-  return std::nullopt;
+  return commit_with_record(targets[0], targets[1]);
 }
 
 // the three table files, atomically
@@ -270,37 +313,29 @@ Result<SweepOutcome> run_sweep(const SweepPlan& plan, const SweepOptions& option
   SweepOutcome outcome;
   outcome.selected = selected.size();
 
-  // the output directory: a resumed one must hold this very sweep
-  const ordered_json plan_j = plan_json(plan.name, plan.base, plan.axes, plan.runs.size(), options.shard);
+  // one writer: a directory that exists is locked before anything in it is read
   std::error_code ec;
-  if (options.resume && fs::exists(fs::path(out) / kPlanFile, ec)) {
-    auto stored = read_plan(out);
-    if (!stored) return stored.error();
-    if (identity(stored->json) != identity(plan_j)) {
-      return Error{out + ": --resume: the directory holds another sweep (its plan.json differs from " + plan.path +
-                   "); use another --out, or run without --resume"};
-    }
+  DirectoryLock lock;
+  if (fs::is_directory(out, ec)) {
+    auto l = DirectoryLock::acquire(out);
+    if (!l) return l.error();
+    lock = std::move(l).value();
   }
 
-  // runs still to do (every run, without --resume)
-  std::vector<std::size_t> todo;
-  for (std::size_t i : selected) {
-    if (options.resume && complete_row(out, plan.runs[i])) {
-      ++outcome.skipped;
-    } else {
-      todo.push_back(i);
-    }
-  }
-
-  // the robots, each loaded once and shared by every worker
+  // the robots, each loaded once and shared by every worker; their models' digests
   std::map<std::string, Robot> robots;
+  std::vector<std::string> robot_digests;
   auto robot_of = [&](const Scenario& s) -> Result<const Robot*> {
     if (auto it = robots.find(s.robot); it != robots.end()) return &it->second;
     auto r = Robot::load(s.robot);
     if (!r) return Error{s.path + ": robot: " + r.error().message};
     return &robots.emplace(s.robot, std::move(r).value()).first->second;
   };
-  if (auto r = robot_of(plan.base); !r) return r.error();
+  if (auto r = robot_of(plan.base); !r) {
+    return r.error();
+  } else {
+    robot_digests.push_back(robot_model_sha256(**r));
+  }
   std::size_t robot_axis = plan.axes.size();
   for (std::size_t a = 0; a < plan.axes.size(); ++a) {
     if (plan.axes[a].key == "robot") robot_axis = a;
@@ -314,7 +349,38 @@ Result<SweepOutcome> run_sweep(const SweepPlan& plan, const SweepOptions& option
       if (auto r = robot_of(*s); !r) {
         return Error{plan.path + ":" + std::to_string(plan.axes[robot_axis].line) + ": grid.robot = " + v + ": " +
                      r.error().message};
+      } else {
+        robot_digests.push_back(robot_model_sha256(**r));
       }
+    }
+  }
+
+  // the output directory: a resumed one must hold this very sweep, its runs made from it
+  const ordered_json plan_j = plan_json(plan.name, plan.base, plan.axes, plan.runs.size(), options.shard,
+                                        robot_digests);
+  const std::string plan_sha = plan_sha256(plan_j);
+  if (options.resume) {
+    if (fs::exists(fs::path(out) / kPlanFile, ec)) {
+      auto stored = read_plan(out);
+      if (!stored) return stored.error();
+      if (identity(stored->json) != identity(plan_j)) {
+        return Error{out + ": --resume: the directory holds another sweep than " + plan.path + " (" +
+                     plan_difference(stored->json, plan_j) + "); use another --out, or run without --resume"};
+      }
+    } else if (fs::exists(fs::path(out) / "runs", ec) && !fs::is_empty(fs::path(out) / "runs", ec)) {
+      return Error{out +
+                   ": --resume: runs/ holds runs but there is no plan.json saying which sweep made them; "
+                   "use another --out, or run without --resume"};
+    }
+  }
+
+  // runs still to do (every run, without --resume)
+  std::vector<std::size_t> todo;
+  for (std::size_t i : selected) {
+    if (options.resume && complete_row(out, plan.runs[i], sweep_run_inputs_sha256(plan_sha, plan.runs[i]))) {
+      ++outcome.skipped;
+    } else {
+      todo.push_back(i);
     }
   }
   // the run's scenario and robot (robots is complete: only read from here on)
@@ -384,6 +450,11 @@ Result<SweepOutcome> run_sweep(const SweepPlan& plan, const SweepOptions& option
   // the directory: its plan first, no table until every run is complete
   fs::create_directories(fs::path(out) / "runs", ec);
   if (ec) return Error{out + ": cannot create the output directory (" + ec.message() + ")"};
+  if (!lock.held()) {
+    auto l = DirectoryLock::acquire(out);
+    if (!l) return l.error();
+    lock = std::move(l).value();
+  }
   for (const char* f : kTableFiles) fs::remove(fs::path(out) / f, ec);
   if (auto e = write_file_atomic((fs::path(out) / kPlanFile).string(), plan_j.dump(2) + "\n")) return *e;
 
@@ -403,6 +474,7 @@ Result<SweepOutcome> run_sweep(const SweepPlan& plan, const SweepOptions& option
     RunOptions ro;
     ro.robot = p->second;
     ro.cancel = options.cancel;
+    ro.inputs_sha256 = sweep_run_inputs_sha256(plan_sha, run);
     auto r = run_scenario(p->first, run.profile, dir.string(), ro);
     if (!r) return run_error(run, r.error());
     if (r->cancelled) return std::nullopt;
@@ -429,8 +501,10 @@ Result<SweepOutcome> run_sweep(const SweepPlan& plan, const SweepOptions& option
   // the table, from the runs on disk
   std::vector<SweepRow> rows;
   for (std::size_t i : selected) {
-    auto row = complete_row(out, plan.runs[i]);
-    if (!row) return Error{run_dir(out, plan.runs[i]).string() + ": the run's outputs are incomplete"};
+    auto row = complete_row(out, plan.runs[i], sweep_run_inputs_sha256(plan_sha, plan.runs[i]));
+    if (!row)
+      return Error{run_dir(out, plan.runs[i]).string() + ": the run's outputs are incomplete (" + row.error().message +
+                   ")"};
     outcome.failed += !row->parsed.ok;
     rows.push_back(std::move(row).value());
   }
@@ -457,8 +531,9 @@ Result<MergeOutcome> merge_sweeps(const std::vector<std::string>& shard_dirs, co
     plans.push_back(std::move(p).value());
   }
 
-  // every run in exactly one shard, complete there
+  // every run in exactly one shard, complete there, made from this plan
   const StoredPlan& plan = plans.front();
+  const std::string plan_sha = plan_sha256(plan.json);
   const std::size_t total = plan.runs.size();
   std::vector<int> owner(total, -1);
   for (std::size_t k = 0; k < plans.size(); ++k) {
@@ -479,19 +554,32 @@ Result<MergeOutcome> merge_sweeps(const std::vector<std::string>& shard_dirs, co
       return Error{"merge: run " + plan.runs[i].id + " of " + std::to_string(total) +
                    " is in none of the shards given (a shard directory missing?)"};
     }
-    auto row = complete_row(shard_dirs[owner[i]], plan.runs[i]);
+    auto row = complete_row(shard_dirs[owner[i]], plan.runs[i], sweep_run_inputs_sha256(plan_sha, plan.runs[i]));
     if (!row) {
       return Error{run_dir(shard_dirs[owner[i]], plan.runs[i]).string() +
-                   ": missing or incomplete (rerun that shard with --resume)"};
+                   ": missing or incomplete: " + row.error().message + " (rerun that shard with --resume)"};
     }
     outcome.failed += !row->parsed.ok;
     rows.push_back(std::move(row).value());
   }
 
-  // the runs, linked (copied across file systems) into out_dir/runs/
+  // the runs, linked (copied across file systems) into out_dir/runs/, one writer at a time.
+  // A directory holding this sweep already (a re-merge) keeps its table until the new one
+  // replaces it (its runs are replaced one by one, each whole); another sweep's is refused.
   fs::create_directories(fs::path(out_dir) / "runs", ec);
   if (ec) return Error{out_dir + ": cannot create the output directory (" + ec.message() + ")"};
-  for (const char* f : kTableFiles) fs::remove(fs::path(out_dir) / f, ec);
+  auto lock = DirectoryLock::acquire(out_dir);
+  if (!lock) return lock.error();
+  if (fs::exists(fs::path(out_dir) / kPlanFile, ec)) {
+    auto there = read_plan(out_dir);
+    if (!there || identity(there->json) != identity(plan.json)) {
+      return Error{out_dir + ": holds " +
+                   (there ? "another sweep (" + plan_difference(there->json, plan.json) + ")" : there.error().message) +
+                   "; merge into another directory, or remove it first"};
+    }
+  } else if (!fs::is_empty(fs::path(out_dir) / "runs", ec)) {
+    return Error{out_dir + ": runs/ holds runs but there is no plan.json; merge into another directory"};
+  }
   for (std::size_t i = 0; i < total; ++i) {
     if (auto e = link_run(run_dir(shard_dirs[owner[i]], plan.runs[i]), run_dir(out_dir, plan.runs[i]))) return *e;
   }

@@ -13,6 +13,8 @@
 #include "trajsim/planners/planner.hpp"
 #include "trajsim/planners/via_points.hpp"
 #include "trajsim/io/atomic_path.hpp"
+#include "trajsim/io/directory_lock.hpp"
+#include "trajsim/records/sha256.hpp"
 #include "trajsim/model/compliance.hpp"
 #include "trajsim/physics/controller.hpp"
 #include "trajsim/records/h5_recorder.hpp"
@@ -438,6 +440,24 @@ Result<planners::JointTrajectory> plan_scenario(const Scenario& s, const Robot& 
   return shaped(s, std::move(traj).value(), *name, modes);
 }
 
+std::string robot_model_sha256(const Robot& robot) {
+  // the compiled model's binary image (mj_saveModel into a buffer): every number the physics
+  // and the metadata use, whatever files (URDF, MJCF, meshes, includes) it was built from
+  mjModel* m = const_cast<mjModel*>(robot.model());  // mj_saveModel only reads it
+  std::vector<char> buf(static_cast<std::size_t>(mj_sizeModel(m)));
+  mj_saveModel(m, nullptr, buf.data(), static_cast<int>(buf.size()));
+  return sha256_hex(std::string_view(buf.data(), buf.size()));
+}
+
+std::string run_inputs_sha256(const Scenario& s, const std::string& profile, const std::string& robot_sha256) {
+  Sha256 h;
+  h.field("trajsim run inputs 1");
+  h.field(s.text);
+  h.field(profile);
+  h.field(robot_sha256);
+  return h.hex();
+}
+
 Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_override, const std::string& out_dir,
                                const RunOptions& options) {
   const std::string profile = profile_override.empty() ? s.profile.type : profile_override;
@@ -524,11 +544,13 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
   if (!metrics) return Error{where(s) + ": " + metrics.error().message};
   if (options.validate_only) return RunReport{};
 
-  // outputs
+  // outputs: one writer per directory
   std::error_code ec;
   const bool existed = fs::exists(out_dir, ec);
   fs::create_directories(out_dir, ec);
   if (ec) return Error{out_dir + ": cannot create the output directory (" + ec.message() + ")"};
+  auto lock = DirectoryLock::acquire(out_dir);
+  if (!lock) return lock.error();
   RunAttributes attrs;
   attrs.scenario = s.text;
   attrs.profile = profile;
@@ -601,10 +623,20 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
   if (s.disturbances.present) {
     report.summary.disturbances = describe_disturbances(s, *robot, disturbances, outcome);
   }
-  if (auto e = (*recorder)->finish()) return *e;
-  if (auto e = write_file_atomic((fs::path(out_dir) / "summary.json").string(), summary_text(report.summary) + "\n")) {
-    return *e;
-  }
+  // the pair: run.h5 complete, then summary.json naming its bytes and digest, renamed as one unit
+  auto h5 = (*recorder)->close();
+  if (!h5) return h5.error();
+  auto digest = file_sha256(h5->temp_path());
+  if (!digest) return digest.error();
+  report.summary.record = RunRecord{digest->bytes, digest->sha256,
+                                    options.inputs_sha256.empty()
+                                        ? run_inputs_sha256(s, profile, robot_model_sha256(*robot))
+                                        : options.inputs_sha256};
+  const std::string text = summary_text(report.summary) + "\n";
+  AtomicPath summary_file((fs::path(out_dir) / "summary.json").string());
+  if (auto e = write_temporary(summary_file, text)) return *e;
+  if (auto e = commit_with_record(*h5, summary_file)) return *e;
+  report.lock = std::make_shared<const DirectoryLock>(std::move(lock).value());
   return report;
 }
 

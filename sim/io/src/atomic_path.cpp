@@ -108,8 +108,22 @@ std::optional<Error> AtomicPath::commit() {
   return std::nullopt;
 }
 
-std::optional<Error> write_file_atomic(const std::string& path, std::string_view content) {
-  AtomicPath target(path);
+std::optional<Error> commit_with_record(AtomicPath& data, AtomicPath& record) {
+  if (::unlink(record.final_path().c_str()) != 0 && errno != ENOENT) {
+    const int err = errno;
+    data.discard();
+    record.discard();
+    return Error{record.final_path() + ": cannot replace (" + reason(err) + ")"};
+  }
+  if (auto e = data.commit()) {
+    record.discard();
+    return e;
+  }
+  return record.commit();
+}
+
+std::optional<Error> write_temporary(AtomicPath& target, std::string_view content) {
+  const std::string& path = target.final_path();
   const int fd = create_exclusive(target.temp_path());
   if (fd < 0) return Error{path + ": cannot create (" + reason(errno) + ")"};
 
@@ -122,12 +136,23 @@ std::optional<Error> write_file_atomic(const std::string& path, std::string_view
     if (n < 0) {
       const int err = errno;
       ::close(fd);
+      target.discard();
       return Error{path + ": write failed (" + reason(err) + ")"};
     }
     data += n;
     left -= static_cast<std::size_t>(n);
   }
-  if (::close(fd) != 0) return Error{path + ": write failed (" + reason(errno) + ")"};
+  if (::close(fd) != 0) {
+    const int err = errno;
+    target.discard();
+    return Error{path + ": write failed (" + reason(err) + ")"};
+  }
+  return std::nullopt;
+}
+
+std::optional<Error> write_file_atomic(const std::string& path, std::string_view content) {
+  AtomicPath target(path);
+  if (auto e = write_temporary(target, content)) return e;
   return target.commit();
 }
 

@@ -438,8 +438,14 @@ void H5Recorder::add(const Sample& s) {
 }
 
 std::optional<Error> H5Recorder::finish() {
+  auto closed = close();
+  if (!closed) return closed.error();
+  return closed->commit();
+}
+
+Result<AtomicPath> H5Recorder::close() {
   State& st = *state_;
-  if (st.finished) throw std::logic_error("H5Recorder::finish() called twice: " + st.target.final_path());
+  if (st.finished) throw std::logic_error("H5Recorder::finish() or close() called twice: " + st.target.final_path());
   st.finished = true;
   st.flush();
 
@@ -454,9 +460,9 @@ std::optional<Error> H5Recorder::finish() {
   }
   if (st.error) {
     st.target.discard();
-    return st.error;
+    return *st.error;
   }
-  return st.target.commit();
+  return std::move(st.target);
 }
 
 std::size_t H5Recorder::rows() const { return state_->rows; }

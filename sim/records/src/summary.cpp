@@ -367,6 +367,20 @@ Result<Summary> read_summary(const J& j) {
     v.decay_rate = r.number(vb, "vibration", "decay_rate");
     s.vibration = v;
   }
+  // record (written by run_scenario; optional when reading)
+  if (j.is_object() && j.contains("record")) {
+    const J& rc = r.group(j, "record");
+    RunRecord rec;
+    const double bytes = r.number(rc, "record", "run_h5_bytes");
+    if (!(bytes >= 0 && bytes < 9.0e15 && bytes == std::floor(bytes))) {
+      r.error = Error{"record.run_h5_bytes: expected a whole number of bytes"};
+    } else {
+      rec.run_h5_bytes = static_cast<std::uintmax_t>(bytes);
+    }
+    rec.run_h5_sha256 = r.text(rc, "record", "run_h5_sha256");
+    rec.inputs_sha256 = r.text(rc, "record", "inputs_sha256");
+    s.record = rec;
+  }
 
   // one entry per joint everywhere
   if (!r.error) {
@@ -648,6 +662,12 @@ ordered_json to_json(const Summary& s) {
     vb["amplitude"] = number(s.vibration->amplitude);
     vb["amplitude_end"] = number(s.vibration->amplitude_end);
     vb["decay_rate"] = number(s.vibration->decay_rate);
+  }
+  if (s.record) {
+    ordered_json& rc = j["record"];
+    rc["run_h5_bytes"] = s.record->run_h5_bytes;
+    rc["run_h5_sha256"] = s.record->run_h5_sha256;
+    rc["inputs_sha256"] = s.record->inputs_sha256;
   }
   return j;
 }

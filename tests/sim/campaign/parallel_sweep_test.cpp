@@ -134,6 +134,139 @@ TEST(ParallelSweepTest, ResumeSkipsCompleteRuns) {
   EXPECT_EQ(read(dir / "out" / "sweep.csv"), csv);
 }
 
+// the tiny sweep in dir with its own copy of the SCARA model (dir/scara.xml), so a test may edit it
+SweepPlan tiny_sweep_own_robot(const fs::path& dir) {
+  fs::copy_file(source_dir() + "/models/scara/scara.xml", dir / "scara.xml", fs::copy_options::overwrite_existing);
+  std::string scenario = read(source_dir() + "/scenarios/scara_p2p.yaml");
+  const std::string robot = "../models/scara/scara.xml";
+  scenario.replace(scenario.find(robot), robot.size(), "scara.xml");
+  scenario.replace(scenario.find("hold: 1.0"), 9, "hold: 0.1");
+  std::ofstream(dir / "base.yaml") << scenario;
+  std::ofstream(dir / "tiny_sweep.yaml") << "name: tiny\nscenario: base.yaml\ngrid:\n"
+                                            "  profile: [trapezoidal, scurve]\n"
+                                            "  profile.jmax: {from: 100, to: 300, step: 100}\n";
+  auto plan = load_sweep((dir / "tiny_sweep.yaml").string());
+  EXPECT_TRUE(plan) << plan.error().message;
+  return std::move(plan).value();
+}
+
+// #16 class 6: a run is adopted by --resume only when its run.h5 is the one its summary.json
+// records and the summary is this plan's run. Four runs spoiled four ways are run again; the
+// table is the same bytes as before.
+TEST(ParallelSweepTest, ResumeRerunsRunsThatAreNotWholeOrNotThisPlans) {
+  const fs::path dir = temp("resume_verify");
+  const SweepPlan plan = tiny_sweep(dir);
+  SweepOptions o;
+  o.out_dir = (dir / "out").string();
+  ASSERT_TRUE(run_sweep(plan, o));
+  const std::string csv = read(dir / "out" / "sweep.csv");
+  const fs::path runs = dir / "out" / "runs";
+  // r0000: run.h5 truncated to half
+  fs::resize_file(runs / "r0000" / "run.h5", fs::file_size(runs / "r0000" / "run.h5") / 2);
+  // r0001: run.h5 empty
+  fs::resize_file(runs / "r0001" / "run.h5", 0);
+  // r0002: another run's pair in its place (a whole pair, but not this run's)
+  for (const char* f : {"run.h5", "summary.json"}) {
+    fs::copy_file(runs / "r0005" / f, runs / "r0002" / f, fs::copy_options::overwrite_existing);
+  }
+  // r0003: a summary.json without its record (hand-made, or from an older trajsim)
+  {
+    std::string text = read(runs / "r0003" / "summary.json");
+    const auto at = text.find(",\n  \"record\"");
+    ASSERT_NE(at, std::string::npos) << text;
+    text = text.substr(0, at) + "\n}\n";
+    std::ofstream(runs / "r0003" / "summary.json") << text;
+  }
+  o.resume = true;
+  auto again = run_sweep(plan, o);
+  ASSERT_TRUE(again) << again.error().message;
+  EXPECT_EQ(again->executed, 4u);
+  EXPECT_EQ(again->skipped, 2u);
+  EXPECT_EQ(read(dir / "out" / "sweep.csv"), csv);
+}
+
+TEST(ParallelSweepTest, ResumeRefusesRunsWithoutAPlanAndAnotherSweeps) {
+  const fs::path dir = temp("resume_foreign");
+  const SweepPlan plan = tiny_sweep(dir);
+  SweepOptions o;
+  o.out_dir = (dir / "out").string();
+  ASSERT_TRUE(run_sweep(plan, o));
+  // another sweep's plan: its grid differs
+  const std::string stored = read(dir / "out" / "plan.json");
+  std::string other = stored;
+  other.replace(other.find("\"300\""), 5, "\"400\"");
+  std::ofstream(dir / "out" / "plan.json") << other;
+  o.resume = true;
+  auto foreign = run_sweep(plan, o);
+  ASSERT_FALSE(foreign);
+  EXPECT_NE(foreign.error().message.find("another sweep"), std::string::npos) << foreign.error().message;
+  EXPECT_NE(foreign.error().message.find("grid differs"), std::string::npos) << foreign.error().message;
+  // no plan at all, runs present: whose runs they are is unknown
+  fs::remove(dir / "out" / "plan.json");
+  auto orphans = run_sweep(plan, o);
+  ASSERT_FALSE(orphans);
+  EXPECT_NE(orphans.error().message.find("no plan.json"), std::string::npos) << orphans.error().message;
+}
+
+TEST(ParallelSweepTest, ResumeNoticesAnEditedRobotFile) {
+  const fs::path dir = temp("resume_robot");
+  const SweepPlan plan = tiny_sweep_own_robot(dir);
+  SweepOptions o;
+  o.out_dir = (dir / "out").string();
+  ASSERT_TRUE(run_sweep(plan, o));
+  // a comment changes nothing the physics uses: the runs still stand
+  std::string xml = read(dir / "scara.xml");
+  std::ofstream(dir / "scara.xml") << xml + "\n<!-- edited -->\n";
+  o.resume = true;
+  auto same = run_sweep(load_sweep((dir / "tiny_sweep.yaml").string()).value(), o);
+  ASSERT_TRUE(same) << same.error().message;
+  EXPECT_EQ(same->skipped, 6u);
+  // a link mass does
+  const std::string mass = "mass=\"6.0\"";
+  ASSERT_NE(xml.find(mass), std::string::npos);
+  xml.replace(xml.find(mass), mass.size(), "mass=\"6.5\"");
+  std::ofstream(dir / "scara.xml") << xml;
+  auto edited = run_sweep(load_sweep((dir / "tiny_sweep.yaml").string()).value(), o);
+  ASSERT_FALSE(edited);
+  EXPECT_NE(edited.error().message.find("robot's model changed"), std::string::npos) << edited.error().message;
+}
+
+TEST(ParallelSweepTest, MergeRefusesATruncatedRunAndAnotherSweepsDirectory) {
+  const fs::path dir = temp("merge_verify");
+  const SweepPlan plan = tiny_sweep(dir);
+  std::vector<std::string> shard_dirs;
+  for (size_t k = 0; k < 2; ++k) {
+    SweepOptions o;
+    o.out_dir = (dir / ("shard" + std::to_string(k))).string();
+    o.shard = Shard{k, 2};
+    ASSERT_TRUE(run_sweep(plan, o));
+    shard_dirs.push_back(o.out_dir);
+  }
+  // a re-merge into its own output: allowed, the same bytes
+  ASSERT_TRUE(merge_sweeps(shard_dirs, (dir / "merged").string()));
+  const std::string csv = read(dir / "merged" / "sweep.csv");
+  auto again = merge_sweeps(shard_dirs, (dir / "merged").string());
+  ASSERT_TRUE(again) << again.error().message;
+  EXPECT_EQ(read(dir / "merged" / "sweep.csv"), csv);
+  // another sweep's directory is not merged into
+  fs::create_directories(dir / "other");
+  SweepOptions whole;
+  whole.out_dir = (dir / "other").string();
+  fs::create_directories(dir / "other_inputs");
+  const SweepPlan other = tiny_sweep_own_robot(dir / "other_inputs");
+  ASSERT_TRUE(run_sweep(other, whole));
+  auto into_other = merge_sweeps(shard_dirs, (dir / "other").string());
+  ASSERT_FALSE(into_other);
+  EXPECT_NE(into_other.error().message.find("another sweep"), std::string::npos) << into_other.error().message;
+  // a truncated run in a shard is named, with why
+  const fs::path h5 = fs::path(shard_dirs[1]) / "runs" / "r0003" / "run.h5";
+  fs::resize_file(h5, fs::file_size(h5) - 1);
+  auto m = merge_sweeps(shard_dirs, (dir / "merged2").string());
+  ASSERT_FALSE(m);
+  EXPECT_NE(m.error().message.find("r0003"), std::string::npos) << m.error().message;
+  EXPECT_NE(m.error().message.find("truncated or replaced"), std::string::npos) << m.error().message;
+}
+
 TEST(ParallelSweepTest, ACancelledSweepWritesNoTable) {
   const fs::path dir = temp("cancel");
   const SweepPlan plan = tiny_sweep(dir);

@@ -217,5 +217,34 @@ TEST_F(AtomicPathTest, WriteFileAtomicIntoAMissingDirectoryNamesThePath) {
   EXPECT_TRUE(entries().empty());
 }
 
+TEST_F(AtomicPathTest, CommitWithRecordReplacesThePairDataFirstRecordLast) {
+  write_text(path("run.h5"), "old data");
+  write_text(path("summary.json"), "old record");
+  AtomicPath data(path("run.h5")), record(path("summary.json"));
+  ASSERT_EQ(write_temporary(data, "new data"), std::nullopt);
+  ASSERT_EQ(write_temporary(record, "new record"), std::nullopt);
+  // until the commit, the old pair stands whole
+  EXPECT_EQ(read_text(path("run.h5")), "old data");
+  EXPECT_EQ(read_text(path("summary.json")), "old record");
+  ASSERT_EQ(commit_with_record(data, record), std::nullopt);
+  EXPECT_EQ(read_text(path("run.h5")), "new data");
+  EXPECT_EQ(read_text(path("summary.json")), "new record");
+  EXPECT_EQ(entries(), (std::set<std::string>{"run.h5", "summary.json"}));
+}
+
+TEST_F(AtomicPathTest, AFailedDataRenameNeverLeavesTheOldRecordBesideIt) {
+  // the data's final name is a directory: its rename fails after the old record was cleared,
+  // so no record describes data it was not written with; no temporary is left
+  fs::create_directories(path("run.h5"));
+  write_text(path("summary.json"), "old record");
+  AtomicPath data(path("run.h5")), record(path("summary.json"));
+  ASSERT_EQ(write_temporary(data, "new data"), std::nullopt);
+  ASSERT_EQ(write_temporary(record, "new record"), std::nullopt);
+  const auto e = commit_with_record(data, record);
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->message.rfind(path("run.h5") + ": cannot rename into place", 0), 0u) << e->message;
+  EXPECT_EQ(entries(), std::set<std::string>{"run.h5"});
+}
+
 }  // namespace
 }  // namespace trajsim::sim

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <atomic>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -12,6 +13,7 @@
 #include "trajsim/model/robot.hpp"
 #include "trajsim/scenario/scenario.hpp"
 #include "trajsim/records/summary.hpp"
+#include "trajsim/io/directory_lock.hpp"
 #include "trajsim/io/version.hpp"  // kTrajsimVersion, written into run.h5
 
 namespace trajsim::sim {
@@ -67,6 +69,15 @@ std::vector<double> jerk_squared_integral(const planners::JointTrajectory& traj)
 /// than the move / this): fewer leave the tracking metrics nothing to measure.
 inline constexpr int kMinMoveSamples = 10;
 
+/// SHA-256 of the robot's compiled model (mj_saveModel's bytes): equal for equal models,
+/// whatever files they were built from; a changed URDF, MJCF or mesh changes it.
+std::string robot_model_sha256(const Robot& robot);
+
+/// SHA-256 of what a stand-alone run is made of: the scenario's text (with any overrides
+/// applied), the profile name and robot_model_sha256 of its robot (before the scenario's
+/// payload, which is in the text). summary.json's record.inputs_sha256.
+std::string run_inputs_sha256(const Scenario& s, const std::string& profile, const std::string& robot_sha256);
+
 /// What one run produced.
 struct RunReport {
   Summary summary;         //!< also written to <out_dir>/summary.json
@@ -75,6 +86,9 @@ struct RunReport {
   double wall_s = 0;       //!< wall-clock time of the simulation loop [s]
   /// RunOptions::cancel stopped the simulation: nothing was written (summary unset).
   bool cancelled = false;
+  /// out_dir's lock (DirectoryLock), held as long as a copy of this pointer lives: a caller
+  /// that goes on writing there (the pictures of `run --render`) keeps it.
+  std::shared_ptr<const DirectoryLock> lock;
 };
 
 /// How run_scenario runs; the defaults run one scenario on its own.
@@ -89,10 +103,16 @@ struct RunOptions {
   /// nothing is written (RunReport::cancelled; an output directory it created
   /// and left empty is removed).
   const std::atomic<bool>* cancel = nullptr;
+  /// The run's identity as its caller knows it, written as summary.json's
+  /// record.inputs_sha256 (a sweep: its plan's digest for this run, sweep_run_inputs_sha256).
+  /// Empty: run_inputs_sha256 of the scenario, the profile and the robot.
+  std::string inputs_sha256;
 };
 
 /// Runs the scenario with `profile` (empty: the scenario's own) and writes
-/// <out_dir>/run.h5 and <out_dir>/summary.json atomically. Bad input (the
+/// <out_dir>/run.h5 and <out_dir>/summary.json as one unit (commit_with_record: summary.json
+/// records run.h5's size and SHA-256, and is renamed last). The directory is locked for the
+/// run (DirectoryLock): a second process writing it is refused. Bad input (the
 /// scenario against the robot, an infeasible plan) is an Error and writes
 /// nothing; a run that fails in physics (instability) still writes both files,
 /// with "ok": false and the reason.

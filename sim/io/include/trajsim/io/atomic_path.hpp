@@ -48,6 +48,13 @@ class AtomicPath {
   bool committed_ = false;
 };
 
+/// Commits a data file and the record describing it (a run's run.h5 and its summary.json) as
+/// one unit: the record's final name is cleared first, then the data and the record are
+/// renamed in that order. A reader therefore never finds an old record beside new data: a kill
+/// between the steps leaves the data without a record (an incomplete output), or the old pair.
+/// Both temporaries must be complete and closed. On failure neither temporary is left.
+[[nodiscard]] std::optional<Error> commit_with_record(AtomicPath& data, AtomicPath& record);
+
 /// A temporary name beside `final_path`, as AtomicPath chooses it (unguessable, never
 /// repeated in a process); for a temporary directory, create it with mkdir (never through a
 /// link).
@@ -56,6 +63,10 @@ std::string temporary_name(const std::string& final_path);
 /// Creates `path` for writing only if nothing is there, not even a link (O_CREAT | O_EXCL |
 /// O_NOFOLLOW): a file descriptor, or -1 with errno set.
 int create_exclusive(const std::string& path);
+
+/// Creates target's temporary file exclusively and writes `content` into it, closed and
+/// uncommitted. On failure the temporary file is removed. Errors name the final path.
+[[nodiscard]] std::optional<Error> write_temporary(AtomicPath& target, std::string_view content);
 
 /// Writes `content` to `path` atomically: a temporary file beside it, fsync,
 /// rename. Errors name `path` and the reason.

@@ -40,6 +40,7 @@
 
 #include "trajsim/planners/result.hpp"
 #include "trajsim/metrics/sample.hpp"
+#include "trajsim/io/atomic_path.hpp"
 
 namespace trajsim::sim {
 
@@ -93,6 +94,12 @@ class H5Recorder final : public SampleSink {
   /// path. On error the temporary file is removed and the final path (and any
   /// older file there) is untouched. Call once.
   [[nodiscard]] std::optional<Error> finish();
+
+  /// finish() without the rename: writes the buffered rows and closes the file, then hands
+  /// over the complete temporary file uncommitted (the caller renames it, e.g. with its
+  /// record: commit_with_record). On error the temporary file is removed. Call once, instead
+  /// of finish().
+  [[nodiscard]] Result<AtomicPath> close();
 
   /// Samples added so far.
   std::size_t rows() const;

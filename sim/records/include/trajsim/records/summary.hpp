@@ -58,6 +58,20 @@ struct VibrationSummary {
   bool operator==(const VibrationSummary&) const = default;
 };
 
+/// record: what binds summary.json to its run. summary.json is the pair's commit record
+/// (written after run.h5, by commit_with_record): a run is complete only when the run.h5 beside
+/// it has these bytes and this digest, and a sweep adopts a run only when its inputs digest is
+/// the one its plan gives that run.
+struct RunRecord {
+  std::uintmax_t run_h5_bytes = 0;  //!< the size of the run.h5 written with this summary
+  std::string run_h5_sha256;        //!< its SHA-256 (records/sha256.hpp), hex
+  /// SHA-256 of what the run was made from: the scenario text (overrides applied), the
+  /// profile and the robot's compiled model (run_inputs_sha256, or a sweep's per-run digest).
+  std::string inputs_sha256;
+
+  bool operator==(const RunRecord&) const = default;
+};
+
 struct ModelSummary {
   /// The passive joints, in model order.
   std::vector<std::string> passive_joints;
@@ -208,6 +222,9 @@ struct Summary {
   std::optional<DisturbanceSummary> disturbances;
   /// "vibration": null when the hold window has no ringing (or absent: older summaries)
   std::optional<VibrationSummary> vibration;
+  /// "record": run_scenario always writes it; optional when reading (older summaries, and
+  /// summaries built in memory). Readers that adopt a run from disk require it.
+  std::optional<RunRecord> record;
 
   bool operator==(const Summary&) const = default;
 };
