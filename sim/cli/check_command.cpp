@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cli_util.hpp"
+#include "sweep_command.hpp"
 #include "trajsim/campaign/compare.hpp"
 #include "trajsim/io/atomic_path.hpp"
 #include "trajsim/io/xml_escape.hpp"
@@ -72,6 +73,7 @@ int run_check(const CheckOptions& o) {
     if (auto e = sim::check_check_profiles(*s)) return fail("check", *e);
     scenarios.push_back(std::move(s).value());
   }
+  const std::atomic<bool>* cancel = cancel_on_signals();
   std::ostringstream junit;
   int failed = 0, total = 0;
   junit << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"trajsim check\">\n";
@@ -83,8 +85,8 @@ int run_check(const CheckOptions& o) {
     }
     const std::string out = o.out.empty() ? (fs::path("output") / s.name).string()
                                           : (fs::path(o.out) / s.name).string();
-    auto c = sim::compare_scenario(s, sim::profiles_in_checks(s), out, terminal_progress);
-    if (!c) return fail("check", c.error());
+    auto c = sim::compare_scenario(s, sim::profiles_in_checks(s), out, terminal_progress, cancel);
+    if (!c) return fail_or_interrupted("check", c.error(), cancel, "finished runs stay; no JUnit file was written");
     const auto results = sim::evaluate_checks(s, *c);
     int suite_failed = 0;
     for (const auto& r : results) suite_failed += !r.passed;
@@ -117,7 +119,7 @@ std::function<int()> add_check_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("check", "Run the checks: of scenarios (files or directories of *.yaml)");
   cmd->footer(
       "Runs the profiles each scenario's checks name, evaluates every check and prints a table.\n"
-      "Exit status: 0 all checks pass, 1 a check failed, 2 bad input.");
+      "Exit status: 0 all checks pass, 1 a check failed, 2 bad input, 130 interrupted (SIGINT/SIGTERM).");
   cmd->add_option("scenarios", o->inputs, "scenario files or directories")->required();
   cmd->add_option("--junit", o->junit, "write JUnit XML here (one testcase per check)");
   cmd->add_option("--out", o->out, "output root (default output/)");

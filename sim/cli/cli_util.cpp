@@ -1,5 +1,7 @@
 #include "cli_util.hpp"
 
+#include "trajsim/io/interrupted.hpp"
+
 #include <unistd.h>
 
 #include <cerrno>
@@ -46,6 +48,13 @@ Result<std::vector<std::vector<double>>> parse_rows(const std::string& flag, con
   }
   if (rows.empty()) return Error{flag + ": expected rows of numbers separated by ';'"};
   return rows;
+}
+
+int fail_or_interrupted(const std::string& command, const Error& e, const std::atomic<bool>* cancel,
+                        const std::string& kept) {
+  if (!sim::interrupted(cancel)) return fail(command, e);
+  std::fprintf(stderr, "trajsim %s: %s; %s\n", command.c_str(), sim::kInterrupted, kept.c_str());
+  return kExitInterrupted;
 }
 
 int fail(const std::string& command, const Error& e) {

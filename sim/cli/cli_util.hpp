@@ -2,6 +2,7 @@
 // progress line of compare and check.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -26,6 +27,15 @@ Result<planners::Shaper> parse_shaper(const std::string& text);
 
 /// Prints "trajsim <command>: <message>" on stderr and returns kExitBadInput.
 int fail(const std::string& command, const Error& e);
+
+/// Exit status of a command stopped by SIGINT or SIGTERM (128 + SIGINT, for both).
+inline constexpr int kExitInterrupted = 130;
+
+/// fail(), unless `cancel` is set (a signal stopped the work): then "trajsim <command>:
+/// interrupted (SIGINT or SIGTERM); <kept>" on stderr and kExitInterrupted. `kept` says what
+/// stays ("nothing was written").
+int fail_or_interrupted(const std::string& command, const Error& e, const std::atomic<bool>* cancel,
+                        const std::string& kept);
 
 /// "  [done/total] what" on stderr, rewritten in place and cleared when done == total; only
 /// when stderr is a terminal.

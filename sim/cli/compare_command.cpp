@@ -10,6 +10,8 @@
 #include <string>
 
 #include "cli_util.hpp"
+#include "trajsim/io/directory_lock.hpp"
+#include "sweep_command.hpp"
 #include "render_flags.hpp"
 #include "trajsim/io/atomic_path.hpp"
 #include "trajsim/io/text.hpp"
@@ -65,15 +67,15 @@ std::optional<std::string> duplicate(const std::vector<std::string>& values) {
 
 // a path scenario's time/jerk trade-off into DIR/pareto.{csv,md}
 int write_pareto(const sim::Scenario& s, const std::vector<double>& weights, bool runs, bool quiet,
-                 const std::string& out) {
+                 const std::string& out, const std::atomic<bool>* cancel) {
   auto rows = sim::pareto_scenario(s, weights);
   if (!rows) return fail("compare", rows.error());
   if (runs) {
     const auto progress = [&](std::size_t i, std::size_t n) {
       if (!quiet) terminal_progress(i, n, "pareto W_J=" + sim::format_value("%g", (*rows)[i].weight_jerk));
     };
-    if (auto e = sim::pareto_physics(s, *rows, (fs::path(out) / "pareto").string(), progress))
-      return fail("compare", *e);
+    if (auto e = sim::pareto_physics(s, *rows, (fs::path(out) / "pareto").string(), progress, cancel))
+      return fail_or_interrupted("compare", *e, cancel, "the comparison is complete; no Pareto table was written");
   }
   const std::string md = sim::pareto_markdown(s.name, *rows);
   for (const auto& [name, text] : {std::pair{"pareto.csv", sim::pareto_csv(*rows)}, {"pareto.md", md}}) {
@@ -101,6 +103,7 @@ int run_compare(const CompareOptions& o) {
   const auto weights = pareto_weights(o.pareto);
   if (!weights) return fail("compare", weights.error());
   const std::string out = o.out.empty() ? (fs::path("output") / s->name).string() : o.out;
+  const std::atomic<bool>* cancel = cancel_on_signals();
   const auto progress = [&o](size_t done, size_t total, const std::string& what) {
     if (!o.render.quiet) terminal_progress(done, total, what);
   };
@@ -120,26 +123,39 @@ int run_compare(const CompareOptions& o) {
     sim::SweepOptions so;
     so.out_dir = out;
     so.jobs = 1;
+    so.cancel = cancel;
     if (!o.render.quiet) {
       so.progress = [](const sim::SweepProgress& p) { terminal_progress(p.done, p.pending, p.last); };
     }
     auto r = sim::compare_sweep(*s, *spec, profiles, so);
-    if (!r) return fail("compare", r.error());
+    if (!r) return fail_or_interrupted("compare", r.error(), cancel, "finished runs stay; no table was written");
+    if (r->sweep.interrupted) {
+      return fail_or_interrupted("compare", Error{""}, cancel, "finished runs stay; no table was written");
+    }
     std::printf("%s", sim::sweep_table_markdown(r->plan.name, r->plan.base.name, r->plan.axes, r->sweep.rows).c_str());
     std::printf("\nwrote %s/sweep.{csv,json,md}, plan.json, runs/ and one comparison per value in %s/%s=V/\n",
                 out.c_str(), out.c_str(), spec->key.c_str());
     return 0;
   }
-  auto c = sim::compare_scenario(*s, profiles, out, progress);
-  if (!c) return fail("compare", c.error());
+  auto c = sim::compare_scenario(*s, profiles, out, progress, cancel);
+  if (!c) return fail_or_interrupted("compare", c.error(), cancel, "finished runs stay; no table was written");
   std::printf("%s", sim::comparison_markdown(*c).c_str());
   std::printf("\nwrote %s/comparison.{json,csv,md} and one directory per profile\n", out.c_str());
   if (s->cartesian) {
-    if (const int status = write_pareto(*s, *weights, o.pareto_runs, o.render.quiet, out); status != 0) return status;
+    if (const int status = write_pareto(*s, *weights, o.pareto_runs, o.render.quiet, out, cancel); status != 0)
+      return status;
   }
   if (!rendering) return 0;
 
+  // the pictures, the directory held for them
+  auto lock = sim::DirectoryLock::acquire(out);
+  if (!lock) return fail("compare", lock.error());
+  render->cancel = cancel;
   auto pictures = sim::render_comparison(*s, *c, out, *render);
+  if (!pictures && sim::interrupted(cancel)) {
+    return fail_or_interrupted("compare", pictures.error(), cancel,
+                               "the comparison is complete; no picture was left half-made");
+  }
   if (!pictures) {
     std::fprintf(stderr, "trajsim compare: rendering failed: %s\n", pictures.error().message.c_str());
     return 1;
@@ -179,7 +195,8 @@ std::function<int()> add_compare_command(CLI::App& app) {
       "(run r0000 the first value and profile, the profile changing fastest): DIR/plan.json,\n"
       "DIR/runs/<run>/{run.h5,summary.json}, DIR/sweep.{csv,json,md}, and per value the comparison\n"
       "DIR/KEY=V/ (comparison.{json,csv,md}, <profile>/ linked to its run). Not with --render.\n"
-      "Exit status: 0 ran, 1 rendering failed (the tables are complete), 2 bad input.");
+      "SIGINT/SIGTERM stops the run in flight or the rendering and removes what was begun.\n"
+      "Exit status: 0 ran, 1 rendering failed (the tables are complete), 2 bad input, 130 interrupted.");
   cmd->add_option("scenario", o->scenario, "scenario YAML file")->required();
   cmd->add_option("--profiles", o->profiles,
                   "comma list (default: cubic,quintic,septic,trapezoidal,scurve; path scenarios: "

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cli_util.hpp"
+#include "sweep_command.hpp"
 #include "render_flags.hpp"
 #include "trajsim/render/render_run.hpp"
 #include "trajsim/campaign/run_scenario.hpp"
@@ -39,8 +40,12 @@ int run_run(const RunOptions& o) {
   if (!render) return fail("run", render.error());
   const std::string profile = o.profile.empty() ? scenario->profile.type : o.profile;
   const std::string out = o.out.empty() ? (std::filesystem::path("output") / scenario->name / profile).string() : o.out;
-  auto report = sim::run_scenario(*scenario, profile, out);
+  const std::atomic<bool>* cancel = cancel_on_signals();
+  sim::RunOptions ro;
+  ro.cancel = cancel;
+  auto report = sim::run_scenario(*scenario, profile, out, ro);
   if (!report) return fail("run", report.error());
+  if (report->cancelled) return fail_or_interrupted("run", Error{""}, cancel, "nothing was written");
 
   const auto& s = report->summary;
   std::printf("%s / %s / %s on %s: %s\n", s.scenario.c_str(), s.profile.c_str(), s.controller.c_str(), s.robot.c_str(),
@@ -79,7 +84,12 @@ int run_run(const RunOptions& o) {
   if (!o.render.render && !o.render.frames) return 0;
 
   // the pictures, from the recording just written
+  render->cancel = cancel;
   auto pictures = sim::render_run(*scenario, report->out_dir, *render);
+  if (!pictures && sim::interrupted(cancel)) {
+    return fail_or_interrupted("run", pictures.error(), cancel,
+                               "run.h5 and summary.json are complete; no picture was left half-made");
+  }
   if (!pictures) {
     std::fprintf(stderr, "trajsim run: rendering failed: %s\n", pictures.error().message.c_str());
     return 1;
@@ -104,7 +114,11 @@ std::function<int()> add_run_command(CLI::App& app) {
       "name and renamed when complete. A run that goes unstable still writes both files, with\n"
       "\"ok\": false and the time and reason. --render then writes video.mp4 and plots/ from\n"
       "run.h5 (nothing is simulated again); the camera comes from the scenario's render: block.\n"
-      "Exit status: 0 ran (see ok), 1 rendering failed (the run's files are complete), 2 bad input.");
+      "SIGINT/SIGTERM stops the simulation or the rendering and removes what was begun (a second\n"
+      "signal kills at once). The directory is locked while it is written: a second trajsim\n"
+      "writing it is refused.\n"
+      "Exit status: 0 ran (see ok), 1 rendering failed (the run's files are complete), 2 bad input,\n"
+      "130 interrupted.");
   run->add_option("scenario", o->scenario, "scenario YAML file")->required();
   run->add_option("--profile", o->profile,
                   "profile to run instead of the scenario's (cubic quintic septic trapezoidal scurve; "

@@ -7,15 +7,14 @@
 #include <functional>
 #include <string>
 
+#include "cli_util.hpp"
 #include "trajsim/campaign/parallel_sweep.hpp"
 
 namespace trajsim::cli {
 
-/// Exit status of a sweep stopped by SIGINT or SIGTERM (128 + SIGINT, for both).
-inline constexpr int kExitInterrupted = 130;
-
 /// Installs the handlers of SIGINT and SIGTERM (the first asks for a clean stop, a second
-/// kills at once) and returns the flag the first one sets.
+/// kills at once) and returns the flag the first one sets. A command that installs them
+/// passes the flag to all of its long work (run, compare, merge, sweep, tune, check).
 const std::atomic<bool>* cancel_on_signals();
 
 /// The progress line of a sweep on stderr, rewritten in place; cleared when the last run is

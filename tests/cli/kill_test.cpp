@@ -199,4 +199,117 @@ TEST(KillTest, EightRunsStartedAtOnceIntoOneDirectoryTakeTurnsOrAreRefused) {
   fs::remove_all(dir);
 }
 
+// every name under dir holding a temporary (".tmp-"), recursively
+std::vector<std::string> temporaries_under(const fs::path& dir) {
+  std::vector<std::string> found;
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(dir, ec); it != fs::recursive_directory_iterator();
+       it.increment(ec)) {
+    if (it->path().filename().string().find(".tmp-") != std::string::npos) found.push_back(it->path().string());
+  }
+  return found;
+}
+
+// starts `trajsim ARGS...` (stdout and stderr discarded)
+pid_t start(const std::vector<std::string>& args) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (FILE* null = std::fopen("/dev/null", "w")) {
+      dup2(fileno(null), 1);
+      dup2(fileno(null), 2);
+    }
+    std::vector<char*> argv{const_cast<char*>(TRAJSIM_BIN)};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(TRAJSIM_BIN, argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+// #16 class 7: SIGTERM to `run`, `run --render` and `compare` at several moments of their
+// work: each stops with exit 130 (or had finished: 0; or was still starting, before its
+// handler: killed by the signal), and no temporary is left anywhere under its output; a
+// complete pair that was there before a `run` stays intact.
+TEST(KillTest, SigtermStopsRunRenderAndCompareLeavingNoTemporaries) {
+  const bool pictures =
+      trajsim::testing::run_command("command -v ffmpeg >/dev/null && command -v gnuplot >/dev/null").status == 0;
+  const fs::path dir = fs::path(::testing::TempDir()) / ("trajsim_sigterm_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path long_run = dir / "long.yaml", short_run = dir / "short.yaml";
+  write(long_run, scenario_with_hold("20.0"));
+  write(short_run, scenario_with_hold("2.0"));
+  struct Case {
+    std::string name;
+    std::vector<std::string> args;
+    bool needs_pictures;
+  };
+  const std::string out = (dir / "out").string();
+  const std::vector<Case> cases = {
+      {"run", {"run", long_run.string(), "--out", out, "--quiet"}, false},
+      {"run --render", {"run", short_run.string(), "--out", out, "--render", "--size", "320x180", "--quiet"}, true},
+      {"compare",
+       {"compare", long_run.string(), "--profiles", "quintic,trapezoidal,scurve", "--out", out, "--quiet"},
+       false},
+  };
+  for (const auto& c : cases) {
+    if (c.needs_pictures && !pictures) continue;
+    int interrupted = 0;
+    for (double delay : {0.2, 0.4, 0.8, 1.6}) {
+      SCOPED_TRACE(c.name + ", SIGTERM after " + std::to_string(delay) + " s");
+      fs::remove_all(out);
+      fs::create_directories(out);
+      // a complete pair from before (what `run` must leave intact when it is stopped)
+      write(fs::path(out) / "run.h5", "old run.h5");
+      write(fs::path(out) / "summary.json", "old summary.json");
+      const pid_t pid = start(c.args);
+      std::this_thread::sleep_for(std::chrono::duration<double>(delay));
+      kill(pid, SIGTERM);
+      const int status = wait_for(pid);
+      const bool stopped = WIFEXITED(status) && WEXITSTATUS(status) == 130;
+      EXPECT_TRUE(stopped || (WIFEXITED(status) && WEXITSTATUS(status) == 0) ||
+                  (WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM))
+          << "status " << status;
+      interrupted += stopped;
+      EXPECT_EQ(temporaries_under(out), std::vector<std::string>{}) << "temporaries left behind";
+      if (stopped && c.name == "run") {
+        EXPECT_EQ(read(fs::path(out) / "run.h5"), "old run.h5");
+        EXPECT_EQ(read(fs::path(out) / "summary.json"), "old summary.json");
+      }
+    }
+    EXPECT_GE(interrupted, 1) << c.name << ": no SIGTERM landed while it worked";
+    std::printf("SIGTERM, %s: %d of 4 stopped mid-work with exit 130\n", c.name.c_str(), interrupted);
+  }
+  fs::remove_all(dir);
+}
+
+// A process killed with SIGKILL leaves its temporaries; the next writer of the directory
+// (holding its lock) removes those of processes that no longer exist, and nothing else.
+TEST(KillTest, TheNextRunRemovesTheTemporariesOfDeadProcesses) {
+  const fs::path dir = fs::path(::testing::TempDir()) / ("trajsim_stale_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "out");
+  const fs::path scenario = dir / "s.yaml";
+  write(scenario, scenario_with_hold("1.0"));
+  // a pid that names no process: one of a child that has exited and been reaped
+  const pid_t dead = fork();
+  if (dead == 0) _exit(0);
+  wait_for(dead);
+  const std::string stale = "summary.json.tmp-" + std::to_string(dead) + "-0-0123456789abcdef";
+  const std::string stale_dir = "frames.tmp-" + std::to_string(dead) + "-3-fedcba9876543210";
+  const std::string alive = "run.h5.tmp-1-0-0123456789abcdef";  // pid 1 lives
+  const std::string user = "notes.tmp-draft";                   // not a temporary's name
+  for (const auto& f : {stale, alive, user}) write(dir / "out" / f, "x");
+  fs::create_directories(dir / "out" / stale_dir);
+  write(dir / "out" / stale_dir / "frame_00000.png", "x");
+  const pid_t pid = start({"run", scenario.string(), "--out", (dir / "out").string(), "--quiet"});
+  ASSERT_EQ(WEXITSTATUS(wait_for(pid)), 0);
+  EXPECT_FALSE(fs::exists(dir / "out" / stale));
+  EXPECT_FALSE(fs::exists(dir / "out" / stale_dir));
+  EXPECT_TRUE(fs::exists(dir / "out" / alive));
+  EXPECT_TRUE(fs::exists(dir / "out" / user));
+  fs::remove_all(dir);
+}
+
 }  // namespace

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "trajsim/io/directory_lock.hpp"
 #include "trajsim/io/atomic_path.hpp"
 #include "trajsim/io/text.hpp"
 #include "trajsim/planners/planner.hpp"
@@ -42,12 +43,29 @@ std::vector<std::string> default_profiles(const Scenario& s) {
 
 Result<Comparison> compare_scenario(const Scenario& s, const std::vector<std::string>& profiles,
                                     const std::string& out_dir,
-                                    const std::function<void(size_t, size_t, const std::string&)>& progress) {
+                                    const std::function<void(size_t, size_t, const std::string&)>& progress,
+                                    const std::atomic<bool>* cancel) {
   Comparison c;
   c.scenario = s.name;
+  // one writer: the directory locked as soon as it exists (the first run creates it)
+  DirectoryLock lock;
+  auto hold = [&]() -> std::optional<Error> {
+    std::error_code ec;
+    if (lock.held() || !fs::is_directory(out_dir, ec)) return std::nullopt;
+    auto l = DirectoryLock::acquire(out_dir);
+    if (!l) return l.error();
+    lock = std::move(l).value();
+    return std::nullopt;
+  };
+  if (auto e = hold()) return *e;
+  RunOptions ro;
+  ro.cancel = cancel;
   for (size_t i = 0; i < profiles.size(); ++i) {
-    auto report = run_scenario(s, profiles[i], (fs::path(out_dir) / profiles[i]).string());
+    if (interrupted(cancel)) return Error{kInterrupted};
+    auto report = run_scenario(s, profiles[i], (fs::path(out_dir) / profiles[i]).string(), ro);
     if (!report) return report.error();
+    if (report->cancelled) return Error{kInterrupted};
+    if (auto e = hold()) return *e;
     c.rows.push_back(comparison_row(report->summary, report->out_dir));
     if (progress) progress(i + 1, profiles.size(), profiles[i]);
   }

@@ -515,7 +515,8 @@ Result<SweepOutcome> run_sweep(const SweepPlan& plan, const SweepOptions& option
 
 // ---------------------------------------------------------------- merge
 
-Result<MergeOutcome> merge_sweeps(const std::vector<std::string>& shard_dirs, const std::string& out_dir) {
+Result<MergeOutcome> merge_sweeps(const std::vector<std::string>& shard_dirs, const std::string& out_dir,
+                                  const std::atomic<bool>* cancel) {
   if (shard_dirs.empty()) return Error{"merge: no shard directory given"};
   std::error_code ec;
   std::vector<StoredPlan> plans;
@@ -581,6 +582,7 @@ Result<MergeOutcome> merge_sweeps(const std::vector<std::string>& shard_dirs, co
     return Error{out_dir + ": runs/ holds runs but there is no plan.json; merge into another directory"};
   }
   for (std::size_t i = 0; i < total; ++i) {
+    if (interrupted(cancel)) return Error{kInterrupted};
     if (auto e = link_run(run_dir(shard_dirs[owner[i]], plan.runs[i]), run_dir(out_dir, plan.runs[i]))) return *e;
   }
   ordered_json merged = plan.json;

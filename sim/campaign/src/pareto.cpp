@@ -50,12 +50,14 @@ Result<std::vector<ParetoRow>> pareto_scenario(const Scenario& s, const std::vec
 }
 
 std::optional<Error> pareto_physics(const Scenario& s, std::vector<ParetoRow>& rows, const std::string& out_dir,
-                                    const std::function<void(std::size_t, std::size_t)>& progress) {
+                                    const std::function<void(std::size_t, std::size_t)>& progress,
+                                    const std::atomic<bool>* cancel) {
   const std::string src = s.path.empty() ? s.name : s.path;
   auto robot = Robot::load(s.robot);
   if (!robot) return Error{src + ": robot: " + robot.error().message};
   RunOptions options;
   options.robot = &*robot;
+  options.cancel = cancel;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     if (progress) progress(i, rows.size());
     Scenario sw = s;
@@ -64,6 +66,7 @@ std::optional<Error> pareto_physics(const Scenario& s, std::vector<ParetoRow>& r
     auto run = run_scenario(sw, "bspline5", dir, options);
     if (!run)
       return Error{src + ": Pareto run, W_J = " + format_number(rows[i].weight_jerk) + ": " + run.error().message};
+    if (run->cancelled) return Error{kInterrupted};
     const Summary& sum = run->summary;
     ParetoMeasured m;
     if (sum.path) {

@@ -1,6 +1,7 @@
 #include "trajsim/io/atomic_path.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/random.h>
 #include <unistd.h>
 
@@ -106,6 +107,41 @@ std::optional<Error> AtomicPath::commit() {
     ::close(dir);
   }
   return std::nullopt;
+}
+
+namespace {
+
+// the pid of a temporary's name "<name>.tmp-<pid>-<n>-<16 hex>", or -1 when it is not one
+long temporary_pid(const std::string& name) {
+  const auto at = name.rfind(".tmp-");
+  if (at == std::string::npos) return -1;
+  const std::string rest = name.substr(at + 5);
+  const auto d1 = rest.find('-'), d2 = rest.find('-', d1 == std::string::npos ? d1 : d1 + 1);
+  if (d1 == std::string::npos || d2 == std::string::npos || d1 == 0 || d2 == d1 + 1) return -1;
+  const auto digits = [](const std::string& s) { return s.find_first_not_of("0123456789") == std::string::npos; };
+  const std::string pid = rest.substr(0, d1), n = rest.substr(d1 + 1, d2 - d1 - 1), hex = rest.substr(d2 + 1);
+  if (!digits(pid) || !digits(n) || pid.size() > 9 || hex.size() != 16 ||
+      hex.find_first_not_of("0123456789abcdef") != std::string::npos) {
+    return -1;
+  }
+  return std::stol(pid);
+}
+
+}  // namespace
+
+std::size_t remove_stale_temporaries(const std::string& dir) {
+  std::size_t removed = 0;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    const long pid = temporary_pid(name);
+    if (pid <= 0 || pid == static_cast<long>(::getpid())) continue;
+    // alive (kill succeeds, or EPERM: someone else's live process): leave it
+    if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;
+    std::error_code rm;
+    if (std::filesystem::remove_all(entry.path(), rm) > 0 && !rm) ++removed;
+  }
+  return removed;
 }
 
 std::optional<Error> commit_with_record(AtomicPath& data, AtomicPath& record) {

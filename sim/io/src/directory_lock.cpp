@@ -1,5 +1,7 @@
 #include "trajsim/io/directory_lock.hpp"
 
+#include "trajsim/io/atomic_path.hpp"
+
 #include <fcntl.h>
 #include <sys/file.h>
 #include <sys/stat.h>
@@ -66,6 +68,8 @@ Result<DirectoryLock> DirectoryLock::acquire(const std::string& dir) {
     return Error{dir + ": cannot lock the output directory (" + std::strerror(err) + ")"};
   }
   g_held[key] = Held{fd, 1};
+  // the one writer now: what dead processes left here half-written goes
+  remove_stale_temporaries(dir);
   DirectoryLock lock;
   lock.key_ = key;
   return lock;

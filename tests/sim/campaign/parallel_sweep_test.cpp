@@ -267,6 +267,24 @@ TEST(ParallelSweepTest, MergeRefusesATruncatedRunAndAnotherSweepsDirectory) {
   EXPECT_NE(m.error().message.find("truncated or replaced"), std::string::npos) << m.error().message;
 }
 
+TEST(ParallelSweepTest, AnInterruptedMergeKeepsTheTableItWouldReplace) {
+  const fs::path dir = temp("merge_cancel");
+  const SweepPlan plan = tiny_sweep(dir);
+  SweepOptions o;
+  o.out_dir = (dir / "whole").string();
+  ASSERT_TRUE(run_sweep(plan, o));
+  ASSERT_TRUE(merge_sweeps({o.out_dir}, (dir / "merged").string()));
+  const std::string csv = read(dir / "merged" / "sweep.csv");
+  const std::atomic<bool> cancel{true};  // the signal came before the first run was linked
+  auto m = merge_sweeps({o.out_dir}, (dir / "merged").string(), &cancel);
+  ASSERT_FALSE(m);
+  EXPECT_EQ(m.error().message, kInterrupted);
+  EXPECT_EQ(read(dir / "merged" / "sweep.csv"), csv) << "the complete table was removed before its replacement";
+  for (const auto& e : fs::recursive_directory_iterator(dir / "merged")) {
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+  }
+}
+
 TEST(ParallelSweepTest, ACancelledSweepWritesNoTable) {
   const fs::path dir = temp("cancel");
   const SweepPlan plan = tiny_sweep(dir);

@@ -2,6 +2,8 @@
 // that scenarios carry (`trajsim compare`, `trajsim check`).
 #pragma once
 
+#include <atomic>
+
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -23,10 +25,13 @@ std::vector<std::string> default_profiles(const Scenario& s);
 /// <out_dir>/comparison.{json,csv,md}. Every profile runs at its own minimum
 /// time under the scenario's limits, or, when the scenario sets
 /// profile.duration, all at that common duration. `progress` (may be null) is
-/// called after each run with (done, total, profile).
+/// called after each run with (done, total, profile). out_dir is locked while it is
+/// written (DirectoryLock). `cancel` (may be null) stops the run in flight, which writes
+/// nothing, and returns the error kInterrupted; finished runs stay, no table is written.
 Result<Comparison> compare_scenario(const Scenario& s, const std::vector<std::string>& profiles,
                                     const std::string& out_dir,
-                                    const std::function<void(size_t, size_t, const std::string&)>& progress = {});
+                                    const std::function<void(size_t, size_t, const std::string&)>& progress = {},
+                                    const std::atomic<bool>* cancel = nullptr);
 
 /// A comparison's row: the run's summary, its move, settling and cycle times (cycle =
 /// move + settling, unset when not settled), and out_dir, where the run's files are.

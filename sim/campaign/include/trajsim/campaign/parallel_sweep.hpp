@@ -85,7 +85,10 @@ struct MergeOutcome {
   std::size_t runs = 0;    //!< runs in the merged table
   std::size_t failed = 0;  //!< of which ok = false
 };
-Result<MergeOutcome> merge_sweeps(const std::vector<std::string>& shard_dirs, const std::string& out_dir);
+/// `cancel` (may be null) stops it between runs with the error kInterrupted: the runs linked
+/// so far are whole, and the table is not (re)written.
+Result<MergeOutcome> merge_sweeps(const std::vector<std::string>& shard_dirs, const std::string& out_dir,
+                                  const std::atomic<bool>* cancel = nullptr);
 
 /// `trajsim compare --sweep KEY=V1,V2,...`: the plan of sweep_plan_of (the key's values by
 /// the profiles), run by run_sweep into options.out_dir (every run; options.shard and

@@ -6,6 +6,8 @@
 // W_J = 0 is the bound-limited minimum time.
 #pragma once
 
+#include <atomic>
+
 #include <cstddef>
 #include <functional>
 #include <optional>
@@ -49,9 +51,11 @@ Result<std::vector<ParetoRow>> pareto_scenario(const Scenario& s, const std::vec
 /// Runs each row's optimum in physics: the scenario with its W_J, profile bspline5, into
 /// out_dir/W_J=<w>/{run.h5,summary.json} (run_scenario, which plans the same optimum again:
 /// the optimizer is deterministic), and sets the row's `measured`. `progress(i, n)` before
-/// each run. Errors name the scenario and the weight.
+/// each run. Errors name the scenario and the weight; `cancel` (may be null) stops the run in
+/// flight (it writes nothing) with the error kInterrupted.
 std::optional<Error> pareto_physics(const Scenario& s, std::vector<ParetoRow>& rows, const std::string& out_dir,
-                                    const std::function<void(std::size_t, std::size_t)>& progress = {});
+                                    const std::function<void(std::size_t, std::size_t)>& progress = {},
+                                    const std::atomic<bool>* cancel = nullptr);
 
 /// pareto.csv: a header line and one row per weight; rows run in physics add the columns
 /// path_max_deviation, path_rms_deviation, tool_max_error, residual_amplitude [m] and

@@ -14,6 +14,7 @@
 #include "trajsim/scenario/scenario.hpp"
 #include "trajsim/records/summary.hpp"
 #include "trajsim/io/directory_lock.hpp"
+#include "trajsim/io/interrupted.hpp"
 #include "trajsim/io/version.hpp"  // kTrajsimVersion, written into run.h5
 
 namespace trajsim::sim {

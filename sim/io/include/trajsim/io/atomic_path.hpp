@@ -60,6 +60,13 @@ class AtomicPath {
 /// link).
 std::string temporary_name(const std::string& final_path);
 
+/// Removes from `dir` (not below it) the temporaries of processes that no longer exist: files
+/// and directories named "<name>.tmp-<pid>-<n>-<16 hex digits>" (temporary_name) whose pid
+/// is not this process's and names no live process. The caller holds the directory's lock
+/// (DirectoryLock::acquire calls it), so no other writer can be using them. Returns how many
+/// were removed.
+std::size_t remove_stale_temporaries(const std::string& dir);
+
 /// Creates `path` for writing only if nothing is there, not even a link (O_CREAT | O_EXCL |
 /// O_NOFOLLOW): a file descriptor, or -1 with errno set.
 int create_exclusive(const std::string& path);

@@ -17,7 +17,9 @@ namespace trajsim::sim {
 class DirectoryLock {
  public:
   /// Locks the existing directory `dir` for writing, or says why not: another process holds
-  /// it ("... is being written by another trajsim process"), or it cannot be opened.
+  /// it ("... is being written by another trajsim process"), or it cannot be opened. The
+  /// first holder in this process then removes the temporaries dead processes left there
+  /// (remove_stale_temporaries).
   static Result<DirectoryLock> acquire(const std::string& dir);
 
   DirectoryLock() = default;

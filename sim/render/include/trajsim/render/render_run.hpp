@@ -13,6 +13,8 @@
 //   <out_dir>/report.html          table, plots, videos (relative links)
 #pragma once
 
+#include <atomic>
+
 #include <Eigen/Core>
 #include <optional>
 #include <string>
@@ -70,6 +72,10 @@ struct RenderOptions {
   /// No progress on the terminal. Progress (frames, fps, ETA) is shown on
   /// stderr only when it is a terminal.
   bool quiet = false;
+  /// When it turns true (a SIGINT/SIGTERM handler), rendering stops before the next frame
+  /// or plot and returns the error kInterrupted; what it had begun is removed (the video's
+  /// and the frames' temporaries, ffmpeg stopped), finished files stay.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 /// The scenario's `render:` block as options (camera, size, rate); the rest default.
