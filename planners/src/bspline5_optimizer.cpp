@@ -212,6 +212,10 @@ std::string joint_field(const char* name, size_t j) { return std::string(name) +
 Result<Problem> make_problem(const std::vector<std::vector<double>>& points, const std::vector<Limits>& limits,
                              const TimeJerkWeights& weights, const BSpline5OptimizerOptions& o) {
   if (points.size() < 2) return Error{"points: at least two via points (start and end) are required"};
+  if (points.size() > kMaxOptimizedViaPoints) {
+    return Error{"points: " + std::to_string(points.size()) + " via points; the bspline5 optimizer takes at most " +
+                 std::to_string(kMaxOptimizedViaPoints) + " (its work grows as the cube of the count)"};
+  }
   const size_t joints = points[0].size();
   if (joints == 0) return Error{"points: via points have no joints"};
   Problem p;

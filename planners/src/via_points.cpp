@@ -60,6 +60,9 @@ Segment hermite(double start, double h, double q0, double v0, double q1, double 
 std::optional<Error> check_via_points(const ViaPoints& via) {
   const size_t n = via.times.size();
   if (n < 2) return Error{"times: at least two via points (start and end) are required"};
+  if (n > kMaxViaPoints) {
+    return Error{"points: " + std::to_string(n) + " via points; a plan takes at most " + std::to_string(kMaxViaPoints)};
+  }
   if (via.points.size() != n) {
     return Error{"points: " + std::to_string(via.points.size()) + " via points for " + std::to_string(n) + " times"};
   }

@@ -139,7 +139,17 @@ Result<JointTrajectory> plan_via(planners::PathFamily family, const PlanOptions&
     for (auto& row : *rows) via.points.push_back(row);
   }
   via.points.push_back(*qf);
-  if (family == PathFamily::bspline5 && o.times.empty()) {
+  // bounded work: the optimizer's count is the smaller one
+  const bool optimized = family == PathFamily::bspline5 && o.times.empty();
+  const std::size_t most = optimized ? planners::kMaxOptimizedViaPoints : planners::kMaxViaPoints;
+  if (via.points.size() > most) {
+    return Error{"--via: " + std::to_string(via.points.size() - 2) + " points (" + std::to_string(via.points.size()) +
+                 " via points with --q0 and --qf); " +
+                 (optimized ? "the bspline5 optimizer takes at most " + std::to_string(most) +
+                                  " (its work grows as the cube of the count; give --times to skip it)"
+                            : "a plan takes at most " + std::to_string(most))};
+  }
+  if (optimized) {
     // no times: the optimizer chooses the intervals under the limits
     const size_t n = q0->size();
     std::vector<planners::Limits> limits(n);

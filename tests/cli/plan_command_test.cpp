@@ -186,6 +186,33 @@ TEST(PlanCommandTest, BadInputIsExitTwoWithOneLineNamingTheField) {
     EXPECT_EQ(r.err, c.message) << c.args;
     EXPECT_EQ(r.out, "") << c.args;
   }
+  // #16 class 5: via points beyond what the optimizer (or any plan) takes, refused at once
+  std::string via, many, times = "0";
+  // appended piecewise: GCC 12 warns falsely (-Wstringop-overflow) on "x" + std::string
+  for (int i = 1; i <= 299; ++i) {
+    if (i > 1) via += ';';
+    via += std::to_string(i / 300.0);
+  }
+  for (int i = 1; i <= 10000; ++i) {
+    if (i > 1) many += ';';
+    many += std::to_string(i);
+  }
+  for (int i = 1; i <= 10001; ++i) {
+    times += ',';
+    times += std::to_string(i);
+  }
+  const BadInput counts[] = {
+      {"--profile bspline5 --q0 0 --qf 1 --vmax 1 --amax 1 --jmax 10 --via '" + via + "'",
+       "trajsim plan: --via: 299 points (301 via points with --q0 and --qf); the bspline5 optimizer takes at most 200 "
+       "(its work grows as the cube of the count; give --times to skip it)\n"},
+      {"--profile cubic_spline --q0 0 --qf 1 --via '" + many + "' --times " + times,
+       "trajsim plan: --via: 10000 points (10002 via points with --q0 and --qf); a plan takes at most 10000\n"},
+  };
+  for (const auto& c : counts) {
+    auto r = run_command(plan(c.args));
+    EXPECT_EQ(r.status, 2) << c.args.substr(0, 80);
+    EXPECT_EQ(r.err, c.message) << c.args.substr(0, 80);
+  }
   // a usage error from the parser is one line too
   auto r = run_command(plan("--q0 0"));
   EXPECT_EQ(r.status, 2);

@@ -84,23 +84,26 @@ TEST(RunCommandTest, RenderWritesAVideoOfTheWholeRunAndThePlots) {
   EXPECT_FALSE(fs::exists(dir + "/bad"));
 }
 
-// every file in tests/data/bad starts with "# expect: <text>": the one line the run must print
+// every file in tests/data/bad starts with one or more "# expect: <text>" lines: the one line the run must print holds each
 TEST(RunCommandTest, BadScenarioCorpus) {
   int files = 0;
   for (const auto& e : fs::directory_iterator(source_dir() + "/tests/data/bad")) {
     if (e.path().extension() != ".yaml") continue;
     ++files;
-    std::string first;
-    std::getline(std::ifstream(e.path()), first);
-    ASSERT_EQ(first.rfind("# expect: ", 0), 0u) << e.path() << " lacks its '# expect:' line";
-    const std::string expected = first.substr(10);
+    // one or more leading "# expect: TEXT" lines: the message holds each TEXT
+    std::ifstream in(e.path());
+    std::vector<std::string> expected;
+    for (std::string line; std::getline(in, line) && line.rfind("# expect: ", 0) == 0;)
+      expected.push_back(line.substr(10));
+    ASSERT_FALSE(expected.empty()) << e.path() << " lacks its '# expect:' line";
     const std::string out = temp("bad_" + e.path().stem().string());
     auto r = run_command(bin() + " run " + e.path().string() + " --out " + out);
     SCOPED_TRACE(e.path().filename().string());
     EXPECT_EQ(r.status, 2);
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_EQ(r.err.rfind("trajsim run: ", 0), 0u) << r.err;
-    EXPECT_NE(r.err.find(expected), std::string::npos) << "expected: " << expected << "\n     got: " << r.err;
+    for (const auto& x : expected)
+      EXPECT_NE(r.err.find(x), std::string::npos) << "expected: " << x << "\n     got: " << r.err;
     EXPECT_FALSE(fs::exists(out)) << "an output directory was left behind";
   }
   EXPECT_GE(files, 12);

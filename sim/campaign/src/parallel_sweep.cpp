@@ -122,6 +122,16 @@ Result<StoredPlan> read_plan(const std::string& dir) {
       axis.values = a.at("values").get<std::vector<std::string>>();
       out.axes.push_back(std::move(axis));
     }
+    // the grid's size before it is expanded: a stored plan obeys the sweep's run limit too
+    // (a forged or damaged plan.json must not expand 10^10 runs)
+    double count = 1;
+    for (const auto& a : out.axes) count *= static_cast<double>(a.values.size());
+    if (count > static_cast<double>(kMaxSweepRuns)) {
+      char text[32];
+      std::snprintf(text, sizeof text, "%.3g", count);
+      return Error{p.string() + ": its grid has " + text + " runs; a sweep has at most " +
+                   std::to_string(kMaxSweepRuns) + " (not a plan trajsim wrote)"};
+    }
     out.runs = expand_grid(out.axes, out.json.at("profile").get<std::string>());
     out.shard.index = out.json.at("shard").at("index").get<std::size_t>();
     out.shard.count = out.json.at("shard").at("count").get<std::size_t>();

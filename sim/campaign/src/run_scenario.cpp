@@ -30,6 +30,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// the scenario's file, for messages with no one key; where(s, key) (scenario.hpp) adds the key's line
 std::string where(const Scenario& s) { return s.path.empty() ? s.name : s.path; }
 
 // a limit list as given (one value for all joints, or one per joint), or unset
@@ -119,7 +120,7 @@ std::optional<Error> check_timestep(const Scenario& s, const ModelSummary& model
   for (double f : model.natural_frequencies) f_max = std::max(f_max, f);
   const double w_h = 2 * std::numbers::pi * f_max * s.timestep;
   if (w_h <= kMaxOmegaStep) return std::nullopt;
-  return Error{where(s) + ": timestep: " + format_number(s.timestep) +
+  return Error{where(s, "timestep") + ": timestep: " + format_number(s.timestep) +
                " s is too coarse for the model's fastest mode (" + format_number(std::round(f_max * 10) / 10) +
                " Hz, w h = " + format_number(std::round(w_h * 100) / 100) + " > " + format_number(kMaxOmegaStep) +
                "): use timestep <= " +
@@ -133,16 +134,16 @@ constexpr double kToolAgreement = 1e-6;
 std::optional<Error> check_path_against_robot(const Scenario& s, const Robot& robot, const std::vector<double>& lower,
                                               const std::vector<double>& upper) {
   if (robot.dof() != 6) {
-    return Error{where(s) + ": path: the path's IK is the UR5's, but the robot has " + std::to_string(robot.dof()) +
-                 " joints"};
+    return Error{where(s, "path") + ": path: the path's IK is the UR5's, but the robot has " +
+                 std::to_string(robot.dof()) + " joints"};
   }
   const auto& joints = s.cartesian->joints;
   for (size_t k = 0; k < joints.size(); ++k) {
     for (int i = 0; i < 6; ++i) {
       if (joints[k][i] < lower[i] || joints[k][i] > upper[i]) {
-        return Error{where(s) + ": path: via point " + std::to_string(k) + ": joint " + std::to_string(i + 1) + " = " +
-                     format_number(joints[k][i]) + " rad is outside its limits [" + format_number(lower[i]) + ", " +
-                     format_number(upper[i]) + "] (try another path.start_near)"};
+        return Error{where(s, "path") + ": path: via point " + std::to_string(k) + ": joint " + std::to_string(i + 1) +
+                     " = " + format_number(joints[k][i]) + " rad is outside its limits [" + format_number(lower[i]) +
+                     ", " + format_number(upper[i]) + "] (try another path.start_near)"};
       }
     }
   }
@@ -289,7 +290,7 @@ Result<std::optional<planners::Shaper>> scenario_shaper(const Scenario& s, const
   std::optional<planners::Shaper> out;
   for (std::size_t i = 0; i < specs.size(); ++i) {
     const ShaperSpec& spec = specs[i];
-    std::string key = where(s) + ": profile.shaper";
+    std::string key = where(s, "profile.shaper") + ": profile.shaper";
     if (s.profile.shaper.size() > 1) {
       key += '[';
       key += std::to_string(i);
@@ -336,7 +337,7 @@ Result<planners::JointTrajectory> shaped(const Scenario& s, planners::JointTraje
   if (!shaper) return shaper.error();
   if (!*shaper) return traj;
   auto out = planners::shape(traj, **shaper);
-  if (!out) return Error{where(s) + ": profile.shaper: " + out.error().message};
+  if (!out) return Error{where(s, "profile.shaper") + ": profile.shaper: " + out.error().message};
   return out;
 }
 
@@ -348,20 +349,20 @@ Result<PathPlan> plan_path(const Scenario& s, const Robot& robot, const std::str
   if (!name) return Error{where(s) + ": " + name.error().message};
   const auto family = planners::path_family_from_name(name->family);
   if (!family) {
-    return Error{where(s) + ": profile.type: '" + profile + "' is not a via-point profile (a path scenario takes " +
-                 planners::path_family_names(", ") + ")"};
+    return Error{where(s, "profile.type") + ": profile.type: '" + profile +
+                 "' is not a via-point profile (a path scenario takes " + planners::path_family_names(", ") + ")"};
   }
   const auto& joints = s.cartesian->joints;
 
   // the times: the bspline5 optimum under the limits
   const planners::TimeJerkWeights weights{s.profile.weight_time, s.profile.weight_jerk};
   auto optimum = planners::optimize_bspline5(joints, scenario_limits(s, robot), weights);
-  if (!optimum) return Error{where(s) + ": profile (bspline5 optimizer): " + optimum.error().message};
+  if (!optimum) return Error{where(s, "profile") + ": profile (bspline5 optimizer): " + optimum.error().message};
   if (s.profile.jerk_objective == "max") {
     // the paper's comparison: at the integral optimum's execution time, the least maximum jerk
     auto least = planners::optimize_bspline5_max_jerk(joints, scenario_limits(s, robot), optimum->execution_time, {},
                                                       optimum->intervals);
-    if (!least) return Error{where(s) + ": profile (bspline5 max-jerk optimizer): " + least.error().message};
+    if (!least) return Error{where(s, "profile") + ": profile (bspline5 max-jerk optimizer): " + least.error().message};
     optimum = std::move(least);
   }
   const planners::ViaPoints via{optimum->times, joints};
@@ -372,7 +373,7 @@ Result<PathPlan> plan_path(const Scenario& s, const Robot& robot, const std::str
     case planners::PathFamily::bspline5: traj = optimum->trajectory; break;
     case planners::PathFamily::cubic_spline: {
       auto t = planners::plan_cubic_spline(via);
-      if (!t) return Error{where(s) + ": profile (cubic_spline): " + t.error().message};
+      if (!t) return Error{where(s, "profile") + ": profile (cubic_spline): " + t.error().message};
       traj = std::move(t).value();
       break;
     }
@@ -384,7 +385,7 @@ Result<PathPlan> plan_path(const Scenario& s, const Robot& robot, const std::str
         blends[k] = kLspbBlendFraction * std::min(before, after);
       }
       auto t = planners::plan_lspb(via, blends);
-      if (!t) return Error{where(s) + ": profile (lspb): " + t.error().message};
+      if (!t) return Error{where(s, "profile") + ": profile (lspb): " + t.error().message};
       traj = std::move(t).value();
       break;
     }
@@ -425,7 +426,7 @@ Result<planners::JointTrajectory> plan_scenario(const Scenario& s, const Robot& 
   const auto family = planners::family_from_name(name->family);
   if (!family) {
     const bool is_via = planners::path_family_from_name(name->family).has_value();
-    return Error{where(s) + ": profile.type: '" + profile + "' is not a point-to-point profile (" +
+    return Error{where(s, "profile.type") + ": profile.type: '" + profile + "' is not a point-to-point profile (" +
                  planners::family_names() + ")" + (is_via ? "; via-point profiles need a `path:` block" : "")};
   }
   const auto limits = scenario_limits(s, robot);
@@ -436,7 +437,7 @@ Result<planners::JointTrajectory> plan_scenario(const Scenario& s, const Robot& 
     axes[i].limits = limits[i];
   }
   auto traj = planners::plan_synchronized(*family, axes, s.profile.duration);
-  if (!traj) return Error{where(s) + ": profile (" + profile + "): " + traj.error().message};
+  if (!traj) return Error{where(s, "profile") + ": profile (" + profile + "): " + traj.error().message};
   return shaped(s, std::move(traj).value(), *name, modes);
 }
 
@@ -464,7 +465,7 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
 
   // everything that can be wrong with the input, before anything is written
   auto robot = options.robot != nullptr ? Result<Robot>(*options.robot) : Robot::load(s.robot);
-  if (!robot) return Error{where(s) + ": robot: " + robot.error().message};
+  if (!robot) return Error{where(s, "robot") + ": robot: " + robot.error().message};
   std::vector<double> lower(robot->dof()), upper(robot->dof());
   for (int i = 0; i < robot->dof(); ++i) {
     lower[i] = robot->joints()[i].lower;
@@ -479,7 +480,7 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
   auto compliant = apply_compliance(*robot, s.compliance, s.start, where(s));
   if (!compliant) return compliant.error();
   auto plant = compliant->with_payload(s.payload.mass);
-  if (!plant) return Error{where(s) + ": payload: " + plant.error().message};
+  if (!plant) return Error{where(s, "payload") + ": payload: " + plant.error().message};
   RunDisturbances disturbances;
   std::optional<Robot> changed_plant;
   if (auto e = prepare_disturbances(s, *compliant, disturbances, changed_plant)) return *e;
@@ -487,7 +488,7 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
   if (!controller) return Error{where(s) + ": " + controller.error().message};
   // the plant at rest at the goal (the settling target) and its vibration modes
   RestPose goal_rest(*plant);
-  if (auto e = goal_rest.set(s.goal)) return Error{where(s) + ": goal: " + e->message};
+  if (auto e = goal_rest.set(s.goal)) return Error{where(s, "goal") + ": goal: " + e->message};
   auto model = describe_model(*plant, s, goal_rest.deflection());
   if (!model) return Error{where(s) + ": " + model.error().message};
   if (auto e = check_timestep(s, *model)) return *e;
@@ -512,9 +513,9 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
   if (s.control_period * kMinMoveSamples > traj->duration()) {
     char move[32];
     std::snprintf(move, sizeof move, "%.4g", traj->duration());
-    return Error{where(s) + ": control_period: " + format_number(s.control_period) + " s gives fewer than " +
-                 std::to_string(kMinMoveSamples) + " control samples over the " + move + " s move (" + profile +
-                 "); the tracking error would go unmeasured"};
+    return Error{where(s, "control_period") + ": control_period: " + format_number(s.control_period) +
+                 " s gives fewer than " + std::to_string(kMinMoveSamples) + " control samples over the " + move +
+                 " s move (" + profile + "); the tracking error would go unmeasured"};
   }
   // the shaper the plan used, for summary.json (the plan succeeded: so does this)
   std::optional<planners::Shaper> shaper;
@@ -531,6 +532,47 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
     if (auto e = check_timestep(s, *changed_model)) return *e;
   }
 
+  // the recording's size, before anything is written: against the cap and the free space
+  {
+    const double rows = std::floor((traj->duration() + s.hold) / s.control_period) + 2;
+    const double bytes = rows * static_cast<double>(H5Recorder::row_bytes(robot->dof(), robot->dof()));
+    const auto size_text = [](double b) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.3g GB", b / 1e9);
+      return std::string(buf);
+    };
+    char rows_text[32];
+    std::snprintf(rows_text, sizeof rows_text, "%.3g", rows);
+    char move[32];
+    std::snprintf(move, sizeof move, "%.4g", traj->duration());
+    const std::string what = where(s, "hold") + ": hold / control_period: " + format_number(s.hold) + " s after the " +
+                             move + " s move, sampled every " + format_number(s.control_period) + " s, records " +
+                             rows_text + " rows, about " + size_text(bytes) + " of run.h5";
+    if (bytes > kMaxRunH5Bytes) return Error{what + "; a run writes at most " + size_text(kMaxRunH5Bytes)};
+    // the nearest directory that exists: where the file system's free space is read
+    std::error_code ec;
+    fs::path at = fs::absolute(out_dir, ec);
+    while (!at.empty() && !fs::is_directory(at, ec) && at.has_parent_path() && at.parent_path() != at) {
+      at = at.parent_path();
+    }
+    const auto space = fs::space(at, ec);
+    if (!ec && bytes > static_cast<double>(space.available)) {
+      return Error{what + ", and only " + size_text(static_cast<double>(space.available)) + " are free on " +
+                   at.string()};
+    }
+  }
+
+  // the simulation's length in physics steps: a tiny timestep must not run for hours
+  {
+    const double steps = (traj->duration() + s.hold) / s.timestep;
+    if (steps > kMaxPhysicsSteps) {
+      char text[64];
+      std::snprintf(text, sizeof text, "%.3g physics steps (%.4g s simulated)", steps, traj->duration() + s.hold);
+      return Error{where(s, "timestep") + ": timestep: " + format_number(s.timestep) + " s gives " + text +
+                   "; a run takes at most " + format_number(kMaxPhysicsSteps) +
+                   " (raise the timestep or shorten the hold)"};
+    }
+  }
   MetricsConfig mc;
   mc.joints = robot->dof();
   mc.effort_limits.resize(robot->dof());

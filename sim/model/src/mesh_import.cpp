@@ -10,6 +10,8 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <bit>
+#include <cmath>
+#include <cstdio>
 #include <cctype>
 #include <optional>
 #include <utility>
@@ -80,6 +82,17 @@ Result<std::vector<std::uint8_t>> mesh_to_binary_stl(const fs::path& file, const
         const aiVector3D& v = mesh->mVertices[face.mIndices[k]];
         t[k] = Eigen::Vector3f(static_cast<float>(v.x * scale.x()), static_cast<float>(v.y * scale.y()),
                                static_cast<float>(v.z * scale.z()));
+        // MuJoCo would refuse it later, naming only the converted asset: name the vertex here
+        if (!t[k].allFinite()) {
+          char text[96];
+          std::snprintf(text, sizeof text, "(%g, %g, %g)", static_cast<double>(v.x), static_cast<double>(v.y),
+                        static_cast<double>(v.z));
+          return Error{"vertex " + std::to_string(face.mIndices[k]) + " of mesh " + std::to_string(m) + " is " + text +
+                       ", not finite" +
+                       (std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z)
+                            ? std::string(" once scaled (a float overflows)")
+                            : std::string())};
+        }
       }
       // a mirroring scale flips the winding; restore outward normals
       if (scale.prod() < 0.0) std::swap(t[1], t[2]);

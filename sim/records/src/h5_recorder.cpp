@@ -467,6 +467,17 @@ Result<AtomicPath> H5Recorder::close() {
 
 std::size_t H5Recorder::rows() const { return state_->rows; }
 
+std::size_t H5Recorder::row_bytes(int joints, int actuators) {
+  std::size_t doubles = 0;
+  for (const auto& spec : kDoubleSets) {
+    doubles += spec.columns == Columns::none     ? 1
+               : spec.columns == Columns::joints ? static_cast<std::size_t>(joints)
+               : spec.columns == Columns::xyz    ? 3
+                                                 : static_cast<std::size_t>(actuators);
+  }
+  return doubles * sizeof(double) + static_cast<std::size_t>(actuators) * sizeof(std::uint8_t);
+}
+
 std::size_t H5Recorder::buffer_capacity_bytes() const {
   std::size_t bytes = state_->saturated.buffer.capacity() * sizeof(std::uint8_t);
   for (const auto& s : state_->series) bytes += s.buffer.capacity() * sizeof(double);

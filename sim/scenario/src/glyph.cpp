@@ -1,9 +1,13 @@
 #include "trajsim/scenario/glyph.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <string>
+
+#include "trajsim/planners/bspline5_optimizer.hpp"
 
 namespace trajsim::sim {
 namespace {
@@ -60,6 +64,26 @@ Result<Glyph> omega_glyph(const OmegaSpec& spec) {
   Piece right_foot{foot, false, right_end + Eigen::Vector2d(foot, 0), Eigen::Vector2d(-1, 0)};
   Piece arc{r * (2 * pi - 2 * g), true, {}, {}, r, -pi / 2 + g};
   Piece left_foot{foot, false, left_end, Eigen::Vector2d(-1, 0)};
+
+  // the counts first: a tiny spacing (or a huge size) must not sample for minutes, nor
+  // overflow the step counts (#16 class 5)
+  const double via_count = 2 * std::ceil(foot / spec.line_spacing) + std::ceil(arc.length / spec.arc_spacing) + 1;
+  if (!(via_count <= static_cast<double>(planners::kMaxOptimizedViaPoints))) {
+    char n[32];
+    std::snprintf(n, sizeof n, "%.3g", via_count);
+    return Error{std::string("arc_spacing / line_spacing: ") + format_number(spec.arc_spacing) + " m / " +
+                 format_number(spec.line_spacing) + " m on a glyph of size " + format_number(spec.size) + " m give " +
+                 n + " via points; a path takes at most " + std::to_string(planners::kMaxOptimizedViaPoints) +
+                 " (the bspline5 optimizer times every path profile)"};
+  }
+  const double curve_count = (2 * foot + arc.length) / kCurveSpacing;
+  if (!(curve_count <= kMaxCurvePoints)) {
+    char n[32];
+    std::snprintf(n, sizeof n, "%.3g", curve_count);
+    return Error{"size: " + format_number(spec.size) + " m gives an intended curve of " + n +
+                 " points at its 0.5 mm spacing; at most " + format_number(kMaxCurvePoints) + " (a glyph of " +
+                 format_number(kMaxCurvePoints * kCurveSpacing / (2 * pi)) + " m or so)"};
+  }
 
   // via points at the two spacings, the dense curve at kCurveSpacing
   std::vector<Eigen::Vector2d> via, curve;

@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 
+#include "trajsim/planners/bspline5_optimizer.hpp"
 #include "trajsim/io/input_file.hpp"
 #include "trajsim/io/text.hpp"
 #include "yaml_reader.hpp"
@@ -460,6 +461,12 @@ Err read_path(const YamlReader& r, const YAML::Node& n, PathSpec& p) {
     const YAML::Node pts = n["points"];
     if (!pts.IsSequence() || pts.size() < 2)
       return r.error(pts, "path.points", "expected a list of at least two [x, y, z]");
+    if (pts.size() > planners::kMaxOptimizedViaPoints) {
+      return r.error(pts, "path.points",
+                     std::to_string(pts.size()) + " points; a path takes at most " +
+                         std::to_string(planners::kMaxOptimizedViaPoints) +
+                         " (the bspline5 optimizer times every path profile)");
+    }
     for (size_t i = 0; i < pts.size(); ++i) {
       Eigen::Vector3d x;
       if (auto e = vector3(r, pts[i], "path.points[" + std::to_string(i) + "]", x)) return e;
@@ -553,6 +560,15 @@ Result<Scenario> read_scenario(const YamlReader& r, const YAML::Node& root, cons
   Scenario s;
   s.text = text;
   s.name = fs::path(source).stem().string();
+  for (const auto& kv : root) {
+    const std::string key = kv.first.Scalar();
+    s.lines[key] = kv.first.Mark().line + 1;
+    if (kv.second.IsMap()) {
+      for (const auto& sub : kv.second) {
+        if (sub.first.IsScalar()) s.lines[key + "." + sub.first.Scalar()] = sub.first.Mark().line + 1;
+      }
+    }
+  }
   if (present(root["name"])) {
     if (auto e = r.text(root["name"], "name", s.name)) return *e;
     if (auto e = check_output_name("name", s.name)) return r.error(root["name"], "name", e->message.substr(7));
@@ -757,13 +773,22 @@ Result<Scenario> load_scenario(const std::string& path) {
   return out;
 }
 
+std::string where(const Scenario& s, const std::string& key) {
+  const std::string src = s.path.empty() ? s.name : s.path;
+  if (auto it = s.lines.find(key); it != s.lines.end()) return src + ":" + std::to_string(it->second);
+  if (auto it = s.lines.find(key.substr(0, key.find('.'))); it != s.lines.end()) {
+    return src + ":" + std::to_string(it->second);
+  }
+  return src;
+}
+
 std::optional<Error> check_against_robot(const Scenario& s, int joints, const std::vector<double>& lower,
                                          const std::vector<double>& upper) {
   const std::string src = s.path.empty() ? s.name : s.path;
   auto count = [&](const char* key, size_t n, bool allow_scalar) -> std::optional<Error> {
     if (n == static_cast<size_t>(joints) || (allow_scalar && n <= 1)) return std::nullopt;
-    return Error{src + ": " + key + ": " + std::to_string(n) + " values for a robot with " + std::to_string(joints) +
-                 " joints"};
+    return Error{where(s, key) + ": " + key + ": " + std::to_string(n) + " values for a robot with " +
+                 std::to_string(joints) + " joints"};
   };
   if (auto e = count("start", s.start.size(), false)) return e;
   if (auto e = count("goal", s.goal.size(), false)) return e;
@@ -793,7 +818,7 @@ std::optional<Error> check_against_robot(const Scenario& s, int joints, const st
   for (int i = 0; i < joints; ++i) {
     for (auto [key, v] : {std::pair{"start", s.start[i]}, {"goal", s.goal[i]}}) {
       if (v < lower[i] || v > upper[i]) {
-        return Error{src + ": " + key + "[" + std::to_string(i) + "] = " + format_number(v) +
+        return Error{where(s, key) + ": " + key + "[" + std::to_string(i) + "] = " + format_number(v) +
                      ": outside the joint's limits [" + format_number(lower[i]) + ", " + format_number(upper[i]) + "]"};
       }
     }

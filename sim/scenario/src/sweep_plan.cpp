@@ -112,6 +112,7 @@ Result<Scenario> with_overrides(const Scenario& s, const std::vector<std::pair<s
   Scenario r = std::move(result).value();
   r.name = s.name;
   r.path = s.path;
+  r.lines = s.lines;  // the emitted text's lines are not the file's: the base's, where it has the key
   return r;
 }
 

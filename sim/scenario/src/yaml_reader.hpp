@@ -5,6 +5,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cerrno>
+#include <cstdlib>
 #include <cmath>
 #include <initializer_list>
 #include <optional>
@@ -56,12 +58,30 @@ class YamlReader {
 
   Err number(const YAML::Node& n, const std::string& path, double& out) const {
     if (!n.IsScalar()) return error(n, path, "expected a number");
+    // a decimal number beyond a double's range reads as what it is, not as "not a number"
+    // (1e400) or as 0 (1e-400)
+    const std::string& text = n.Scalar();
+    errno = 0;
+    char* end = nullptr;
+    const double parsed = std::strtod(text.c_str(), &end);
+    const bool whole = !text.empty() && end == text.c_str() + text.size();
+    const bool out_of_range = whole && errno == ERANGE;
+    const auto mantissa_nonzero = [&] {
+      const auto e = text.find_first_of("eE");
+      return text.substr(0, e).find_first_of("123456789") != std::string::npos;
+    };
+    if (out_of_range && std::isinf(parsed)) {
+      return error(n, path, text + " is beyond the range of a double (the largest is 1.8e308)");
+    }
+    if (out_of_range && parsed == 0 && mantissa_nonzero()) {
+      return error(n, path, text + " is too small for a double: it would read as 0 (the smallest is 4.9e-324)");
+    }
     try {
       out = n.as<double>();
     } catch (const YAML::Exception&) {
-      return error(n, path, "expected a number, got '" + n.Scalar() + "'");
+      return error(n, path, "expected a number, got '" + text + "'");
     }
-    if (!std::isfinite(out)) return error(n, path, "expected a finite number, got " + n.Scalar());
+    if (!std::isfinite(out)) return error(n, path, "expected a finite number, got " + text);
     return std::nullopt;
   }
 

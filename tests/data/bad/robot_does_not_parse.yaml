@@ -1,3 +1,4 @@
+# expect: robot_does_not_parse.yaml:3: robot: 
 # expect: robots/broken.urdf: malformed XML at line 5, column 1
 robot: robots/broken.urdf
 start: [0.0]

@@ -1,4 +1,4 @@
-# expect: start: 3 values for a robot with 6 joints
+# expect: wrong_joint_count.yaml:3: start: 3 values for a robot with 6 joints
 robot: ../../../models/ur5/ur5.urdf
 start: [0.0, -1.2, 1.0]
 goal:  [1.0, -0.6, 0.4]

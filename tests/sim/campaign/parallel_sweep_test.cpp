@@ -285,6 +285,27 @@ TEST(ParallelSweepTest, AnInterruptedMergeKeepsTheTableItWouldReplace) {
   }
 }
 
+// #16 class 5: a stored plan obeys the sweep's run limit before its grid is expanded
+TEST(ParallelSweepTest, AForgedPlanOfTenBillionRunsIsRefusedUnexpanded) {
+  const fs::path dir = temp("forged_plan");
+  const SweepPlan plan = tiny_sweep(dir);
+  SweepOptions o;
+  o.out_dir = (dir / "out").string();
+  o.shard = Shard{0, 2};
+  ASSERT_TRUE(run_sweep(plan, o));
+  auto j = nlohmann::ordered_json::parse(read(dir / "out" / "plan.json"));
+  std::vector<std::string> hundred;
+  for (int i = 0; i < 100; ++i) hundred.push_back(std::to_string(i));
+  j["grid"] = nlohmann::ordered_json::array();
+  for (const char* key : {"a", "b", "c", "d", "e"}) j["grid"].push_back({{"key", key}, {"values", hundred}});
+  j["runs"] = 10000000000ull;
+  std::ofstream(dir / "out" / "plan.json") << j.dump(2);
+  auto m = merge_sweeps({o.out_dir}, (dir / "merged").string());
+  ASSERT_FALSE(m);
+  EXPECT_NE(m.error().message.find("its grid has 1e+10 runs; a sweep has at most 1000000"), std::string::npos)
+      << m.error().message;
+}
+
 TEST(ParallelSweepTest, ACancelledSweepWritesNoTable) {
   const fs::path dir = temp("cancel");
   const SweepPlan plan = tiny_sweep(dir);

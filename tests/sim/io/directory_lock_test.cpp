@@ -25,12 +25,13 @@ fs::path fresh(const std::string& name) {
 }
 
 // another process holding dir: util-linux's flock(1), an implementation of the same lock
-// independent of this one (flock -n DIR sleep 600), started and confirmed holding it
+// independent of this one (flock -w 10 DIR sleep 600), started and confirmed holding it
 pid_t hold_in_child(const fs::path& dir) {
   const pid_t pid = ::fork();
   if (pid == 0) {
     ::setpgid(0, 0);  // its own group: flock and the sleep holding the lock end together
-    ::execlp("flock", "flock", "-n", dir.c_str(), "sleep", "600", static_cast<char*>(nullptr));
+    // waiting (up to 10 s) rather than -n: the probe below holds the lock for an instant
+    ::execlp("flock", "flock", "-w", "10", dir.c_str(), "sleep", "600", static_cast<char*>(nullptr));
     ::_exit(127);
   }
   // wait until it holds the lock, or has exited (refused, or no flock(1))

@@ -94,7 +94,8 @@ TEST(CartesianPathTest, UnreachablePointNamesItsKeyAndLine) {
 
 TEST(CartesianPathTest, OmegaOutOfReachNamesTheViaPoint) {
   PathSpec p = omega_spec();
-  p.omega->size = 2.0;  // 2 m tall: its top is far beyond the UR5's 0.85 m reach
+  p.omega->size = 1.2;  // 1.2 m tall: its top is far beyond the UR5's 0.85 m reach (2 m would need more via points
+                        // than a path may have)
   auto r = resolve_path(p, "big.yaml");
   ASSERT_FALSE(r);
   EXPECT_EQ(r.error().message.rfind("big.yaml:15: path.omega: via point ", 0), 0u) << r.error().message;

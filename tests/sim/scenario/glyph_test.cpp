@@ -106,5 +106,39 @@ TEST(GlyphTest, BadSpecsNameTheField) {
   EXPECT_EQ(omega_glyph(o).error().message, "plane: 'xx' is not one of xy, xz, yz");
 }
 
+// #16 class 5: the via-point count is known before sampling. The arc of the scenario's glyph
+// is r (2 pi - 2 g) with r = size / (1 + cos g), g = 35 deg: 0.5565 m; each foot (0.6 r =
+// 0.066 m) takes 2 steps of line_spacing 0.05. At arc_spacing 2.9 mm the arc takes
+// ceil(0.5565 / 0.0029) = 192 steps: 197 via points, accepted; at 2.8 mm 199 steps, 204 points,
+// refused (at most 200). A spacing of 1e-12 m (which overflowed the step count before) is
+// refused at once with its count.
+TEST(GlyphTest, ViaPointCountIsBoundedBeforeSampling) {
+  const double g = 35.0 * std::numbers::pi / 180, r = 0.20 / (1 + std::cos(g)),
+               arc = r * (2 * std::numbers::pi - 2 * g);
+  OmegaSpec o = scenario_spec();
+  o.arc_spacing = 0.0029;
+  auto ok = omega_glyph(o);
+  ASSERT_TRUE(ok) << ok.error().message;
+  EXPECT_EQ(ok->via.size(), static_cast<size_t>(2 * 2 + std::ceil(arc / 0.0029) + 1));
+  EXPECT_EQ(ok->via.size(), 197u);
+  o.arc_spacing = 0.0028;
+  auto refused = omega_glyph(o);
+  ASSERT_FALSE(refused);
+  EXPECT_EQ(refused.error().message,
+            "arc_spacing / line_spacing: 0.0028 m / 0.05 m on a glyph of size 0.2 m give 204 via points; a path takes "
+            "at most 200 (the bspline5 optimizer times every path profile)");
+  o.arc_spacing = 1e-12;
+  auto tiny = omega_glyph(o);
+  ASSERT_FALSE(tiny);
+  EXPECT_NE(tiny.error().message.find("give 5.56e+11 via points"), std::string::npos) << tiny.error().message;
+  // a glyph a kilometre across: its dense curve would take 10^7 points
+  o = scenario_spec();
+  o.size = 1000;
+  o.arc_spacing = o.line_spacing = 500;
+  auto huge = omega_glyph(o);
+  ASSERT_FALSE(huge);
+  EXPECT_EQ(huge.error().message.rfind("size: 1000 m gives an intended curve of ", 0), 0u) << huge.error().message;
+}
+
 }  // namespace
 }  // namespace trajsim::sim

@@ -408,8 +408,9 @@ TEST(ScenarioTest, AgainstTheRobot) {
   auto s = parse_scenario(kMinimal, "s.yaml").value();
   EXPECT_FALSE(check_against_robot(s, 2, {-3, -3}, {3, 3}));
   EXPECT_EQ(check_against_robot(s, 3, {-3, -3, -3}, {3, 3, 3})->message,
-            "s: start: 2 values for a robot with 3 joints");
-  EXPECT_EQ(check_against_robot(s, 2, {-3, -1}, {3, 1})->message, "s: goal[1] = 2: outside the joint's limits [-1, 1]");
+            "s:2: start: 2 values for a robot with 3 joints");  // the line of the key (where())
+  EXPECT_EQ(check_against_robot(s, 2, {-3, -1}, {3, 1})->message,
+            "s:3: goal[1] = 2: outside the joint's limits [-1, 1]");
 }
 
 TEST(ScenarioTest, ServoControllerTakesBandwidthsAndRefusesGains) {

@@ -40,6 +40,12 @@ struct TimeJerkWeights {
   double jerk = 1e-3;  //!< W_J, per unit of sum_j int q_j'''^2 dt [s^5/rad^2]; >= 0
 };
 
+/// The most via points the optimizer takes (start and end included). Its work grows as N^3
+/// (finite-difference gradients of 2N spline solves, a dense SQP on N - 1 intervals): the
+/// Omega's 33 points take 0.14 s, 100 about 4 s, 300 some 150 s; 200 bounds a plan to well
+/// under a minute (#16 class 5).
+inline constexpr std::size_t kMaxOptimizedViaPoints = 200;
+
 /// Settings of the optimizer.
 struct BSpline5OptimizerOptions {
   BSpline5Ends ends;                 //!< end derivatives (default: at rest)

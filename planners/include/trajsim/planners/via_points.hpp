@@ -1,6 +1,8 @@
 // Trajectories through via points over N joints: cubic spline and LSPB.
 #pragma once
 
+#include <cstddef>
+
 #include <optional>
 #include <vector>
 
@@ -9,6 +11,11 @@
 namespace trajsim::planners {
 
 /// Via points of an N-joint path: points[k][i] is joint i at via point k, reached at times[k].
+/// The most via points a plan takes (start and end included): far more than any path needs,
+/// and few enough that the linear solves of a spline through them stay within milliseconds
+/// and megabytes (#16 class 5: a bounded input).
+inline constexpr std::size_t kMaxViaPoints = 10000;
+
 struct ViaPoints {
   std::vector<double> times;                //!< strictly increasing, times[0] = 0 [s]
   std::vector<std::vector<double>> points;  //!< one row per via point, one column per joint

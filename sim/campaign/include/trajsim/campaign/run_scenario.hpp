@@ -79,6 +79,16 @@ std::string robot_model_sha256(const Robot& robot);
 /// payload, which is in the text). summary.json's record.inputs_sha256.
 std::string run_inputs_sha256(const Scenario& s, const std::string& profile, const std::string& robot_sha256);
 
+/// The largest run.h5 a run may write [bytes]: 4 GiB, some 3.5 hours of a UR5 recorded at
+/// 1 kHz. A longer recording is refused before anything runs, as is one larger than the
+/// free space where it would be written (#16 class 5).
+inline constexpr double kMaxRunH5Bytes = 4.0 * (1ull << 30);
+
+/// The most physics steps a run takes, (move + hold) / timestep: 2·10^7, some ten minutes of
+/// the SCARA's 33 µs steps (5.5 hours simulated at 1 ms). More is refused before anything
+/// runs, naming the timestep (#16 classes 5 and 10).
+inline constexpr double kMaxPhysicsSteps = 2e7;
+
 /// What one run produced.
 struct RunReport {
   Summary summary;         //!< also written to <out_dir>/summary.json

@@ -101,6 +101,10 @@ class H5Recorder final : public SampleSink {
   /// of finish().
   [[nodiscard]] Result<AtomicPath> close();
 
+  /// The bytes one row takes in run.h5 (uncompressed data; HDF5's own overhead aside), for
+  /// estimating a run's file before it is written.
+  static std::size_t row_bytes(int joints, int actuators);
+
   /// Samples added so far.
   std::size_t rows() const;
 

@@ -45,6 +45,8 @@ inline constexpr double kOmegaFootRatio = 0.6;  //!< foot length F / R
 /// Spacing of the dense polyline of the intended curve [m]: on the arc its chords
 /// stray by at most R (1 - cos(d / 2R)) ~ d^2 / 8R from the circle, 3e-7 m for R = 0.1 m.
 inline constexpr double kCurveSpacing = 5e-4;
+/// The most points of the intended curve (a glyph some 300 m across): a bound on memory.
+inline constexpr double kMaxCurvePoints = 4e6;
 
 /// A glyph: via points and the curve they sample.
 struct Glyph {

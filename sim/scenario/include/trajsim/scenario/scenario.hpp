@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -247,7 +248,15 @@ struct Scenario {
   double hold = 1.0;              //!< window after the move [s]
   double band = 1e-4;             //!< settling band on the tool [m]
   std::vector<CheckSpec> checks;
+  /// The line of each key given, at the top level and one mapping down ("hold",
+  /// "profile.vmax"), for messages found after parsing (where()).
+  std::map<std::string, int> lines;
 };
+
+/// Where a message about `key` points: "FILE:LINE" with the line of `key` (a dotted path,
+/// "profile.vmax" or "start"), else of its first component ("profile"), else "FILE" alone
+/// (a key not in the file: a default). Errors found with the robot or the planner use it.
+std::string where(const Scenario& s, const std::string& key);
 
 /// Reads and validates a scenario file. Errors read "FILE:LINE: KEY.PATH: what is
 /// wrong (the value and the rule)"; unknown keys are errors (typos such as `vmaxx`).

@@ -1,0 +1,7 @@
+# expect: number_underflow.yaml:7: timestep: 1e-400 is too small for a double: it would read as 0 (the smallest is 4.9e-324)
+robot: ../../../models/ur5/ur5.urdf
+start: [0.0, -1.2, 1.0, -1.4, -1.57, 0.0]
+goal:  [1.0, -0.6, 0.4, -1.2, -1.0, 0.8]
+profile: {type: quintic, duration: 2}
+controller: {type: pd, kp: 100, kd: 10}
+timestep: 1e-400
