@@ -98,6 +98,11 @@ if(TRAJSIM_BUILD_SIM)
   trajsim_add_area(campaign SOURCES run_scenario.cpp compare.cpp pareto.cpp parallel_sweep.cpp residual.cpp tune.cpp
     PUBLIC trajsim::physics trajsim::records trajsim::scenario nlohmann_json::nlohmann_json Threads::Threads
     PRIVATE trajsim::io yaml-cpp)
+  if(TRAJSIM_FUZZ)
+    # coverage for fuzz/fuzz_stored_plan.cpp: the plan.json reader
+    set_source_files_properties(campaign/src/parallel_sweep.cpp
+      PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link SKIP_PRECOMPILE_HEADERS ON)
+  endif()
   trajsim_add_area(render SOURCES renderer.cpp video.cpp plots.cpp report.cpp render_run.cpp advantage_map.cpp
     PUBLIC trajsim::records trajsim::model PRIVATE trajsim::io PkgConfig::OSMESA ZLIB::ZLIB)
 

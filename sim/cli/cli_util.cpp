@@ -1,6 +1,7 @@
 #include "cli_util.hpp"
 
 #include "trajsim/io/interrupted.hpp"
+#include "trajsim/io/text.hpp"
 
 #include <unistd.h>
 
@@ -58,7 +59,8 @@ int fail_or_interrupted(const std::string& command, const Error& e, const std::a
 }
 
 int fail(const std::string& command, const Error& e) {
-  std::fprintf(stderr, "trajsim %s: %s\n", command.c_str(), e.message.c_str());
+  // one line, whatever the message quotes (a value read with a line break in it)
+  std::fprintf(stderr, "trajsim %s: %s\n", command.c_str(), sim::one_line(e.message).c_str());
   return kExitBadInput;
 }
 

@@ -16,6 +16,7 @@
 #include "trajsim/campaign/compare.hpp"
 #include "trajsim/campaign/run_scenario.hpp"
 #include "trajsim/io/atomic_path.hpp"
+#include "trajsim/io/input_file.hpp"
 #include "trajsim/io/directory_lock.hpp"
 #include "trajsim/records/sha256.hpp"
 #include "trajsim/records/results_table.hpp"
@@ -97,20 +98,16 @@ std::string plan_difference(const ordered_json& stored, const ordered_json& now)
   return "its plan.json differs";
 }
 
-// a plan.json read back
-struct StoredPlan {
-  ordered_json json;
-  std::string name, scenario;
-  std::vector<SweepAxis> axes;
-  std::vector<SweepRun> runs;
-  Shard shard;
-};
-
 Result<StoredPlan> read_plan(const std::string& dir) {
   const fs::path p = fs::path(dir) / kPlanFile;
-  bool ok = false;
-  const std::string text = read_text(p, ok);
-  if (!ok) return Error{p.string() + ": cannot read (not the output directory of a trajsim sweep?)"};
+  auto text = read_input_file(p.string(), kMaxTableBytes, "sweep plan");
+  if (!text) return Error{text.error().message + " (not the output directory of a trajsim sweep?)"};
+  return parse_stored_plan(*text, p.string());
+}
+
+}  // namespace
+
+Result<StoredPlan> parse_stored_plan(const std::string& text, const std::string& source) {
   StoredPlan out;
   try {
     out.json = ordered_json::parse(text);
@@ -125,11 +122,15 @@ Result<StoredPlan> read_plan(const std::string& dir) {
     // the grid's size before it is expanded: a stored plan obeys the sweep's run limit too
     // (a forged or damaged plan.json must not expand 10^10 runs)
     double count = 1;
-    for (const auto& a : out.axes) count *= static_cast<double>(a.values.size());
+    for (const auto& a : out.axes) {
+      if (a.values.empty())
+        return Error{source + ": grid key '" + a.key + "' has no values (not a plan trajsim wrote)"};
+      count *= static_cast<double>(a.values.size());
+    }
     if (count > static_cast<double>(kMaxSweepRuns)) {
-      char text[32];
-      std::snprintf(text, sizeof text, "%.3g", count);
-      return Error{p.string() + ": its grid has " + text + " runs; a sweep has at most " +
+      char count_text[32];
+      std::snprintf(count_text, sizeof count_text, "%.3g", count);
+      return Error{source + ": its grid has " + count_text + " runs; a sweep has at most " +
                    std::to_string(kMaxSweepRuns) + " (not a plan trajsim wrote)"};
     }
     out.runs = expand_grid(out.axes, out.json.at("profile").get<std::string>());
@@ -138,13 +139,15 @@ Result<StoredPlan> read_plan(const std::string& dir) {
     out.json.at("robots_model_sha256").get<std::vector<std::string>>();  // present and a list of text
     if (out.runs.size() != out.json.at("runs").get<std::size_t>() || out.shard.count < 1 ||
         out.shard.index >= out.shard.count) {
-      return Error{p.string() + ": inconsistent (run count or shard)"};
+      return Error{source + ": inconsistent (run count or shard)"};
     }
   } catch (const nlohmann::json::exception& e) {
-    return Error{p.string() + ": not a sweep plan (" + e.what() + ")"};
+    return Error{source + ": not a sweep plan (" + e.what() + ")"};
   }
   return out;
 }
+
+namespace {
 
 fs::path run_dir(const std::string& out_dir, const SweepRun& run) { return fs::path(out_dir) / "runs" / run.id; }
 

@@ -15,6 +15,7 @@
 
 #include "trajsim/campaign/compare.hpp"
 #include "trajsim/campaign/run_scenario.hpp"
+#include "trajsim/io/directory_lock.hpp"
 #include "trajsim/io/atomic_path.hpp"
 #include "trajsim/planners/planner.hpp"
 
@@ -240,6 +241,8 @@ Result<TuneOutcome> run_tune(const Scenario& s, const TuneOptions& options) {
   std::error_code ec;
   fs::create_directories(options.out_dir, ec);
   if (ec) return Error{options.out_dir + ": cannot create the output directory (" + ec.message() + ")"};
+  auto lock = DirectoryLock::acquire(options.out_dir);  // one tuner per directory
+  if (!lock) return lock.error();
 
   // the probe: the scenario as given, whose dominant closed-loop mode the shapers are designed on
   Summary probe_summary;

@@ -757,7 +757,7 @@ Result<Scenario> parse_scenario(const std::string& text, const std::string& sour
   } catch (const YAML::Exception& e) {
     // a parse error, or a node of a shape no check above foresaw (found by fuzz/fuzz_scenario.cpp)
     return Error{source + (e.mark.is_null() ? "" : ":" + std::to_string(e.mark.line + 1)) +
-                 ": malformed YAML: " + e.msg};
+                 ": malformed YAML: " + one_line(e.msg)};
   }
 }
 

@@ -84,7 +84,7 @@ Result<Scenario> with_overrides(const Scenario& s, const std::vector<std::pair<s
     try {
       parsed = YAML::Load(value);
     } catch (const YAML::Exception& e) {
-      return Error{key + " = " + value + ": not a YAML value (" + e.msg + ")"};
+      return Error{one_line(key + " = " + value + ": not a YAML value (" + e.msg + ")")};
     }
     // walk the dotted path, creating mappings where missing (the parser rejects unknown keys)
     std::vector<std::string> parts;
@@ -171,7 +171,7 @@ Result<SweepPlan> parse_sweep_plan(const std::string& text, const std::string& s
   try {
     root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
-    return Error{source + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML (" + e.msg + ")"};
+    return Error{source + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML (" + one_line(e.msg) + ")"};
   }
   const YamlReader r(source);
   if (!root.IsMap()) return r.error(root, "(top level)", "expected a mapping with scenario: and grid:");

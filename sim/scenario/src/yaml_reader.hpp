@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "trajsim/io/text.hpp"
 #include "trajsim/planners/result.hpp"
 
 namespace trajsim::sim {
@@ -35,7 +36,7 @@ class YamlReader {
     where += path;
     where += ": ";
     where += what;
-    return Error{where};
+    return Error{one_line(where)};  // a quoted value may hold a line break
   }
 
   // every key of the map is one of `known`, and none repeats (YAML parsers keep one silently)

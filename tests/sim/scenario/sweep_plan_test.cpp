@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <set>
 
@@ -309,6 +310,22 @@ TEST(SweepPlanTest, ShippedSweepFilesLoadAndEveryRunIsAScenario) {
     }
   }
   EXPECT_GE(files, 6u);  // die_bonder_map, jerk_sweep, the two strain-wave maps and payload sweeps
+}
+
+// found by fuzz/fuzz_sweep.cpp: a shipped sweep file with a NUL byte put in a list, which
+// yaml-cpp reports as "unknown escape character" quoting a line break; the message stays one
+// line, the break written as \n (io/text.hpp one_line), as in every parser message
+TEST(SweepPlanTest, AYamlErrorQuotingALineBreakIsOneLine) {
+  std::ifstream in(source_dir() + "/fuzz/regressions/fuzz_sweep/escape_newline_in_message", std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(text.empty());
+  auto plan = parse_sweep_plan(text, "s.yaml", source_dir() + "/scenarios/sweeps");
+  ASSERT_FALSE(plan);
+  EXPECT_EQ(plan.error().message.find('\n'), std::string::npos) << plan.error().message;
+  EXPECT_NE(plan.error().message.find("unknown escape character: \\n"), std::string::npos) << plan.error().message;
+  auto scenario = parse_scenario(text, "s.yaml");
+  ASSERT_FALSE(scenario);
+  EXPECT_EQ(scenario.error().message.find('\n'), std::string::npos) << scenario.error().message;
 }
 
 }  // namespace

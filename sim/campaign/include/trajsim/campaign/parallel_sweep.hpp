@@ -71,6 +71,19 @@ struct SweepOutcome {
   std::vector<SweepRow> rows;  //!< the table's rows, by run index (none when interrupted)
 };
 
+/// A sweep's plan.json read back (what `--resume` and `merge` compare and expand).
+struct StoredPlan {
+  nlohmann::ordered_json json;  //!< the file as parsed
+  std::string name, scenario;   //!< the sweep's and the base scenario's names
+  std::vector<SweepAxis> axes;  //!< the grid
+  std::vector<SweepRun> runs;   //!< the grid expanded (at most kMaxSweepRuns: counted first)
+  Shard shard;                  //!< the shard the directory holds
+};
+
+/// Parses plan.json text; `source` names it in errors ("DIR/plan.json: ..."). A damaged or
+/// forged file is an error, never a crash or a grid too large to expand (fuzz/fuzz_stored_plan).
+Result<StoredPlan> parse_stored_plan(const std::string& text, const std::string& source);
+
 /// Runs the shard's runs of the plan. Every run is checked first (scenario against its
 /// robot, the plan of its move), so bad input fails before anything is simulated; the
 /// error names the sweep file, the run and its values. I/O errors stop the sweep (runs in
