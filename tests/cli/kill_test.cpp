@@ -199,6 +199,21 @@ TEST(KillTest, EightRunsStartedAtOnceIntoOneDirectoryTakeTurnsOrAreRefused) {
   fs::remove_all(dir);
 }
 
+// under AddressSanitizer (tools/sanitize.sh) OSMesa's own allocations (glLabelObjectEXT,
+// OSMesaMakeCurrent: code not ours) are reported as leaks at exit, as in the render-labelled
+// tests that sanitize.sh leaves out; the SIGTERM test films only in the ordinary build
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kUnderAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kUnderAddressSanitizer = true;
+#else
+constexpr bool kUnderAddressSanitizer = false;
+#endif
+#else
+constexpr bool kUnderAddressSanitizer = false;
+#endif
+
 // every name under dir holding a temporary (".tmp-"), recursively
 std::vector<std::string> temporaries_under(const fs::path& dir) {
   std::vector<std::string> found;
@@ -233,6 +248,7 @@ pid_t start(const std::vector<std::string>& args) {
 // complete pair that was there before a `run` stays intact.
 TEST(KillTest, SigtermStopsRunRenderAndCompareLeavingNoTemporaries) {
   const bool pictures =
+      !kUnderAddressSanitizer &&
       trajsim::testing::run_command("command -v ffmpeg >/dev/null && command -v gnuplot >/dev/null").status == 0;
   const fs::path dir = fs::path(::testing::TempDir()) / ("trajsim_sigterm_" + std::to_string(::getpid()));
   fs::remove_all(dir);

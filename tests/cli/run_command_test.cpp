@@ -109,6 +109,32 @@ TEST(RunCommandTest, BadScenarioCorpus) {
   EXPECT_GE(files, 12);
 }
 
+// #16 class 5: the recording's size is estimated against the free space before anything is
+// written. A 2 MiB tmpfs (mounted only where the test may: as root, in a machine that allows
+// it; skipped elsewhere) takes the SCARA's 1 s hold (0.56 MB) but not a 60 s one (18.7 MB).
+TEST(RunCommandTest, ARunLargerThanTheFreeSpaceIsRefusedBeforeAnythingIsWritten) {
+  const std::string mnt = temp("small_fs");
+  fs::create_directories(mnt);
+  if (run_command("mount -t tmpfs -o size=2m tmpfs " + mnt + " 2>/dev/null").status != 0) {
+    GTEST_SKIP() << "cannot mount a small tmpfs here (not root, or not allowed)";
+  }
+  const std::string dir = temp("small_fs_scenarios");
+  fs::create_directories(dir);
+  std::string text = read(source_dir() + "/scenarios/scara_p2p.yaml");
+  text.replace(text.find("../models"), 9, source_dir() + "/models");
+  std::ofstream(dir + "/fits.yaml") << text;
+  text.replace(text.find("hold: 1.0"), 9, "hold: 60");
+  std::ofstream(dir + "/long.yaml") << text;
+  const auto refused = run_command(bin() + " run " + dir + "/long.yaml --out " + mnt + "/long");
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_NE(refused.err.find("about 18.7 MB of run.h5, and only 2.1 MB are free on " + mnt), std::string::npos)
+      << refused.err;
+  EXPECT_FALSE(fs::exists(mnt + "/long"));
+  const auto fits = run_command(bin() + " run " + dir + "/fits.yaml --out " + mnt + "/fits");
+  EXPECT_EQ(fits.status, 0) << fits.err;
+  run_command("umount " + mnt);
+}
+
 TEST(RunCommandTest, OmegaRunPrintsThePathAndOptimizer) {
   const std::string out = temp("omega_run");
   auto r = run_command(bin() + " run " + source_dir() + "/scenarios/omega_ur5.yaml --profile lspb --out " + out);

@@ -136,7 +136,12 @@ Result<StoredPlan> parse_stored_plan(const std::string& text, const std::string&
     out.runs = expand_grid(out.axes, out.json.at("profile").get<std::string>());
     out.shard.index = out.json.at("shard").at("index").get<std::size_t>();
     out.shard.count = out.json.at("shard").at("count").get<std::size_t>();
-    out.json.at("robots_model_sha256").get<std::vector<std::string>>();  // present and a list of text
+    if (!out.json.contains("robots_model_sha256")) {
+      return Error{source +
+                   ": written by an older trajsim (no robots_model_sha256): its runs cannot be verified; "
+                   "run the sweep again without --resume"};
+    }
+    out.json.at("robots_model_sha256").get<std::vector<std::string>>();  // a list of text
     if (out.runs.size() != out.json.at("runs").get<std::size_t>() || out.shard.count < 1 ||
         out.shard.index >= out.shard.count) {
       return Error{source + ": inconsistent (run count or shard)"};

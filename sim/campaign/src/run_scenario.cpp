@@ -538,7 +538,7 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
     const double bytes = rows * static_cast<double>(H5Recorder::row_bytes(robot->dof(), robot->dof()));
     const auto size_text = [](double b) {
       char buf[32];
-      std::snprintf(buf, sizeof buf, "%.3g GB", b / 1e9);
+      std::snprintf(buf, sizeof buf, b >= 1e9 ? "%.3g GB" : "%.3g MB", b >= 1e9 ? b / 1e9 : b / 1e6);
       return std::string(buf);
     };
     char rows_text[32];

@@ -201,6 +201,14 @@ TEST(ParallelSweepTest, ResumeRefusesRunsWithoutAPlanAndAnotherSweeps) {
   ASSERT_FALSE(foreign);
   EXPECT_NE(foreign.error().message.find("another sweep"), std::string::npos) << foreign.error().message;
   EXPECT_NE(foreign.error().message.find("grid differs"), std::string::npos) << foreign.error().message;
+  // a plan of an older trajsim (no robots' digests): its runs cannot be verified
+  auto older = nlohmann::ordered_json::parse(stored);
+  older.erase("robots_model_sha256");
+  std::ofstream(dir / "out" / "plan.json") << older.dump(2);
+  auto old_plan = run_sweep(plan, o);
+  ASSERT_FALSE(old_plan);
+  EXPECT_NE(old_plan.error().message.find("written by an older trajsim"), std::string::npos)
+      << old_plan.error().message;
   // no plan at all, runs present: whose runs they are is unknown
   fs::remove(dir / "out" / "plan.json");
   auto orphans = run_sweep(plan, o);
