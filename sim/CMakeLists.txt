@@ -39,7 +39,7 @@ function(trajsim_add_area name)
   set_property(GLOBAL APPEND PROPERTY TRAJSIM_INSTALLED_AREAS ${name})
 endfunction()
 
-trajsim_add_area(io SOURCES atomic_path.cpp subprocess.cpp input_file.cpp directory_lock.cpp PUBLIC trajsim::planners)
+trajsim_add_area(io SOURCES atomic_path.cpp subprocess.cpp input_file.cpp directory_lock.cpp text.cpp PUBLIC trajsim::planners)
 # trajsim/io/version.hpp: the project's version, from project(VERSION)
 configure_file(io/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/trajsim/io/version.hpp @ONLY)
 target_include_directories(trajsim_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)

@@ -28,6 +28,9 @@ Result<planners::Shaper> parse_shaper(const std::string& text);
 /// Prints "trajsim <command>: <message>" on stderr and returns kExitBadInput.
 int fail(const std::string& command, const Error& e);
 
+/// Exit status of an internal error caught by main's last-resort guard (EX_SOFTWARE, 70).
+inline constexpr int kExitInternal = 70;
+
 /// Exit status of a command stopped by SIGINT or SIGTERM (128 + SIGINT, for both).
 inline constexpr int kExitInterrupted = 130;
 

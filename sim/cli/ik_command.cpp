@@ -52,7 +52,7 @@ int run_ik(const IkOptions& o) {
       j["solutions"].push_back(std::vector<double>(s.q.data(), s.q.data() + 6));
     }
     j["singular"] = {{"wrist", ik->wrist_singular}, {"shoulder", ik->shoulder_singular}, {"elbow", ik->elbow_singular}};
-    std::printf("%s\n", j.dump(2).c_str());
+    std::printf("%s\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
     return 0;
   }
   std::printf("ur5: %zu solution%s [rad], each joint in (-pi, pi]; tool = DH frame 6, pose in the base frame\n",

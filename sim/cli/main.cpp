@@ -2,10 +2,12 @@
 // parses the command line and calls the libraries.
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <exception>
 #include <functional>
 #include <map>
 
 #include "cli_util.hpp"
+#include "trajsim/io/text.hpp"
 #include "trajsim/io/version.hpp"
 #include "ik_command.hpp"
 #include "plan_command.hpp"
@@ -52,7 +54,18 @@ int main(int argc, char** argv) {
     return trajsim::cli::kExitBadInput;
   }
   for (const auto& [name, run] : commands) {
-    if (app.got_subcommand(name)) return run();
+    if (!app.got_subcommand(name)) continue;
+    // the last resort: whatever escapes a command is one line and an exit status, never an
+    // abort (every input error is meant to come back as an Error long before this)
+    try {
+      return run();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "trajsim %s: internal error: %s (a bug: please report it with the input)\n", name.c_str(),
+                   trajsim::sim::one_line(e.what()).c_str());
+    } catch (...) {
+      std::fprintf(stderr, "trajsim %s: internal error (a bug: please report it with the input)\n", name.c_str());
+    }
+    return trajsim::cli::kExitInternal;
   }
   return trajsim::cli::kExitBadInput;
 }

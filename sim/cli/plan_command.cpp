@@ -323,7 +323,7 @@ int run_plan(const PlanOptions& o) {
       for (const auto& i : shaper->impulses)
         j["shaper"]["impulses"].push_back({{"amplitude", i.amplitude}, {"time", i.time}});
     }
-    std::printf("%s\n", j.dump(2).c_str());
+    std::printf("%s\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
   } else {
     if (shaper) {
       std::printf("shaper: %zu impulses over %s s (the move is that much longer)\n", shaper->impulses.size(),

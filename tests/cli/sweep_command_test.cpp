@@ -2,6 +2,7 @@
 // skips finished runs, an interrupt leaves only complete files, bad input exits 2 with one
 // line (sharded and merged: merge_command_test.cpp).
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
@@ -89,6 +90,43 @@ TEST(SweepCommandTest, ResumeSkipsFinishedRuns) {
   r = run_command(bin() + " sweep " + (dir / "other.yaml").string() + " --resume --out " + out.string());
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("the directory holds another sweep"), std::string::npos) << r.err;
+}
+
+// #16 class 4: bytes that are not UTF-8 (a Latin-1 comment in the base scenario, a Latin-1
+// model name in the robot's MJCF) once aborted the process on writing JSON, after run.h5 was
+// committed. Now the sweep completes, its JSON files are valid UTF-8 (U+FFFD in place of the
+// byte) and --resume recognises its own runs.
+TEST(SweepCommandTest, TextThatIsNotUtf8RunsAndResumes) {
+  const fs::path dir = temp("latin1");
+  const std::string sweep = write_tiny_sweep(dir);
+  std::string scenario =
+      "# caf\xe9"
+      " (Latin-1)\n" +
+      read(dir / "base.yaml");
+  std::string xml = read(trajsim::testing::source_dir() + "/models/scara/scara.xml");
+  const auto at = xml.find("<mujoco model=\"");
+  ASSERT_NE(at, std::string::npos);
+  xml.insert(at + 15,
+             "b\xe4"
+             "d_");  // the byte 0xe4 (Latin-1 \u00e4), then "d_"
+  std::ofstream(dir / "scara.xml") << xml;
+  const auto robot = scenario.find("robot: ");
+  scenario.replace(robot, scenario.find('\n', robot) - robot, "robot: scara.xml");
+  std::ofstream(dir / "base.yaml") << scenario;
+  const fs::path out = dir / "out";
+  auto r = run_command(bin() + " sweep " + sweep + " --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const fs::path& f : {out / "plan.json", out / "sweep.json", out / "runs" / "r0000" / "summary.json"}) {
+    EXPECT_TRUE(nlohmann::json::accept(read(f))) << f << " is not valid JSON (UTF-8)";
+  }
+  const auto summary = nlohmann::json::parse(read(out / "runs" / "r0000" / "summary.json"));
+  EXPECT_EQ(summary["robot"].get<std::string>().rfind("b\xef\xbf\xbd"
+                                                      "d_",
+                                                      0),
+            0u)
+      << summary["robot"];
+  r = run_command(bin() + " sweep " + sweep + " --resume --out " + out.string());
+  EXPECT_NE(r.out.find("0 ran, 6 skipped"), std::string::npos) << r.out << r.err;
 }
 
 // starts `trajsim sweep` as a child process with stdout and stderr in files

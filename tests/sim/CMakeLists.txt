@@ -20,6 +20,7 @@ trajsim_sim_test(io atomic_path_test LIBS trajsim::io LABEL unit)
 trajsim_sim_test(io subprocess_test LIBS trajsim::io LABEL unit)
 trajsim_sim_test(io input_file_test LIBS trajsim::io LABEL unit)
 trajsim_sim_test(io directory_lock_test LIBS trajsim::io LABEL unit)
+trajsim_sim_test(io text_test LIBS trajsim::io LABEL unit)
 
 trajsim_sim_test(scenario scenario_test LIBS trajsim::scenario LABEL unit)
 trajsim_sim_test(scenario sweep_plan_test LIBS trajsim::scenario LABEL unit)

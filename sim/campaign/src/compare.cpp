@@ -84,7 +84,7 @@ ComparisonRow comparison_row(const Summary& summary, const std::string& out_dir)
 }
 
 std::optional<Error> write_comparison(const Comparison& c, const std::string& out_dir) {
-  const std::pair<const char*, std::string> files[] = {{"comparison.json", comparison_json(c).dump(2) + "\n"},
+  const std::pair<const char*, std::string> files[] = {{"comparison.json", json_text(comparison_json(c)) + "\n"},
                                                        {"comparison.csv", comparison_csv(c)},
                                                        {"comparison.md", comparison_markdown(c)}};
   for (const auto& [name, text] : files) {

@@ -17,6 +17,7 @@
 #include "trajsim/campaign/run_scenario.hpp"
 #include "trajsim/io/atomic_path.hpp"
 #include "trajsim/io/input_file.hpp"
+#include "trajsim/io/text.hpp"
 #include "trajsim/io/directory_lock.hpp"
 #include "trajsim/records/sha256.hpp"
 #include "trajsim/records/results_table.hpp"
@@ -57,7 +58,7 @@ ordered_json plan_json(const std::string& name, const Scenario& base, const std:
   j["sweep"] = name;
   j["scenario"] = base.name;
   j["profile"] = base.profile.type;
-  j["scenario_text"] = base.text;
+  j["scenario_text"] = valid_utf8(base.text);  // as stored: a comment may hold any bytes
   j["grid"] = ordered_json::array();
   for (const auto& a : axes) j["grid"].push_back({{"key", a.key}, {"values", a.values}});
   j["runs"] = runs;
@@ -73,7 +74,7 @@ ordered_json identity(ordered_json j) {
 }
 
 // the digest of a sweep's identity: every run's record.inputs_sha256 derives from it
-std::string plan_sha256(const ordered_json& plan) { return sha256_hex(identity(plan).dump()); }
+std::string plan_sha256(const ordered_json& plan) { return sha256_hex(json_text(identity(plan), -1)); }
 
 // a run's record.inputs_sha256 in a sweep: its plan's digest and its id (the id fixes the
 // profile and the grid values; the plan, the scenario text and the robots' models)
@@ -286,7 +287,7 @@ std::string sweep_json(const std::string& name, const std::string& scenario, con
     run["summary"] = r.summary;
     j["runs"].push_back(std::move(run));
   }
-  return j.dump(2) + "\n";
+  return json_text(j) + "\n";
 }
 
 std::string sweep_table_markdown(const std::string& name, const std::string& scenario,
@@ -474,7 +475,7 @@ Result<SweepOutcome> run_sweep(const SweepPlan& plan, const SweepOptions& option
     lock = std::move(l).value();
   }
   for (const char* f : kTableFiles) fs::remove(fs::path(out) / f, ec);
-  if (auto e = write_file_atomic((fs::path(out) / kPlanFile).string(), plan_j.dump(2) + "\n")) return *e;
+  if (auto e = write_file_atomic((fs::path(out) / kPlanFile).string(), json_text(plan_j) + "\n")) return *e;
 
   // the runs
   std::mutex progress_mutex;
@@ -605,7 +606,7 @@ Result<MergeOutcome> merge_sweeps(const std::vector<std::string>& shard_dirs, co
   }
   ordered_json merged = plan.json;
   merged["shard"] = {{"index", 0}, {"count", 1}};
-  if (auto e = write_file_atomic((fs::path(out_dir) / kPlanFile).string(), merged.dump(2) + "\n")) return *e;
+  if (auto e = write_file_atomic((fs::path(out_dir) / kPlanFile).string(), json_text(merged) + "\n")) return *e;
   if (auto e = write_tables(out_dir, plan.name, plan.scenario, plan.axes, rows)) return *e;
   outcome.runs = rows.size();
   return outcome;

@@ -54,7 +54,7 @@ std::string gains_text(const ControllerSpec& c) {
       break;
   }
   j["payload_mass"] = c.payload_mass;
-  return j.dump();
+  return json_text(j, -1);
 }
 
 // the plant's compliance for summary.json: its passive joints, the sag at the goal, the

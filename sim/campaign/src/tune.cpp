@@ -821,7 +821,7 @@ std::string tune_json(const TuneOutcome& t) {
   auto b = best_unshaped(t);
   j["best_unshaped"] = b ? point_json(t.history[*b]) : ordered_json(nullptr);
   j["pareto"] = t.pareto;
-  return j.dump(2) + "\n";
+  return json_text(j) + "\n";
 }
 
 }  // namespace trajsim::sim

@@ -672,7 +672,15 @@ ordered_json to_json(const Summary& s) {
   return j;
 }
 
-std::string summary_text(const Summary& s) { return to_json(s).dump(2); }
+std::string json_text(const nlohmann::ordered_json& j, int indent) {
+  return j.dump(indent, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
+}
+
+std::string json_text(const nlohmann::json& j, int indent) {
+  return j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+std::string summary_text(const Summary& s) { return json_text(to_json(s)); }
 
 Result<Summary> summary_from_json(const nlohmann::json& j) { return read_summary(j); }
 

@@ -1,5 +1,6 @@
 // Text helpers shared by every table and message writer: a number through a printf format,
-// and the reductions the tables take of per-joint arrays.
+// the reductions the tables take of per-joint arrays, and text made safe for one message line
+// (one_line) or for JSON (valid_utf8).
 #pragma once
 
 #include <cstdio>
@@ -17,27 +18,12 @@ inline std::string format_value(const char* printf_format, double x) {
 
 /// `text` as one line: a line break, a tab or another control byte written as an escape
 /// (\n, \r, \t, \xNN), so a message quoting what it read stays the one line it must be.
-inline std::string one_line(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    const auto b = static_cast<unsigned char>(c);
-    if (c == '\n') {
-      out += "\\n";
-    } else if (c == '\r') {
-      out += "\\r";
-    } else if (c == '\t') {
-      out += "\\t";
-    } else if (b < 0x20 || b == 0x7f) {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "\\x%02x", b);
-      out += hex;
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
+std::string one_line(const std::string& text);
+
+/// `text` as valid UTF-8: each byte that does not begin a well-formed sequence (overlong
+/// forms, surrogates and code points beyond U+10FFFF included) replaced by U+FFFD. A comment,
+/// a robot name or a path read from a file may hold any bytes; JSON holds UTF-8 only.
+std::string valid_utf8(const std::string& text);
 
 /// The largest element, at least 0 (the tables' per-joint peaks: an empty array is 0).
 inline double max_of(const std::vector<double>& v) {

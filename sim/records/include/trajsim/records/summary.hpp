@@ -245,7 +245,13 @@ Summary make_summary(const SummaryHeader& header, const Metrics& metrics,
 /// summary.json as JSON, keys in the order of docs/ARCHITECTURE.md "summary.json"; non-finite numbers as null.
 nlohmann::ordered_json to_json(const Summary& s);
 
-/// to_json(s).dump(2): the text of summary.json.
+/// JSON text (`indent` spaces; -1: one line) that never throws on text that is not UTF-8 (a
+/// robot or joint name, a comment, a path read from a file may hold any bytes): such bytes
+/// become U+FFFD. Every JSON file trajsim writes goes through it.
+std::string json_text(const nlohmann::ordered_json& j, int indent = 2);
+std::string json_text(const nlohmann::json& j, int indent = 2);
+
+/// json_text(to_json(s)): the text of summary.json.
 std::string summary_text(const Summary& s);
 
 /// Reads a Summary back. Every key is required except "model", "path",
