@@ -69,10 +69,16 @@ int wait_for(pid_t pid) {
   return status;
 }
 
-TEST(KillTest, SigkillMidRunLeavesOnlyCompleteFilesUnderTheFinalNames) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("trajsim_kill_" + std::to_string(::getpid()));
+// a fresh empty directory for one test, unique to this process
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::path(::testing::TempDir()) / ("trajsim_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
+  return dir;
+}
+
+TEST(KillTest, SigkillMidRunLeavesOnlyCompleteFilesUnderTheFinalNames) {
+  const fs::path dir = fresh_dir("kill");
   const fs::path old_scenario = dir / "old.yaml", new_scenario = dir / "new.yaml";
   write(old_scenario, scenario_with_hold("1.0"));
   // 20 s of hold: some 21,000 rows streamed into run.h5 over about a second of wall time
@@ -148,9 +154,7 @@ TEST(KillTest, SigkillMidRunLeavesOnlyCompleteFilesUnderTheFinalNames) {
 }
 
 TEST(KillTest, EightRunsStartedAtOnceIntoOneDirectoryTakeTurnsOrAreRefused) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("trajsim_concurrent_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = fresh_dir("concurrent");
   const fs::path scenario = dir / "s.yaml", out = dir / "out";
   write(scenario, scenario_with_hold("2.0"));
   constexpr int kRuns = 8;
@@ -250,9 +254,7 @@ TEST(KillTest, SigtermStopsRunRenderAndCompareLeavingNoTemporaries) {
   const bool pictures =
       !kUnderAddressSanitizer &&
       trajsim::testing::run_command("command -v ffmpeg >/dev/null && command -v gnuplot >/dev/null").status == 0;
-  const fs::path dir = fs::path(::testing::TempDir()) / ("trajsim_sigterm_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = fresh_dir("sigterm");
   const fs::path long_run = dir / "long.yaml", short_run = dir / "short.yaml";
   write(long_run, scenario_with_hold("20.0"));
   write(short_run, scenario_with_hold("2.0"));
@@ -303,8 +305,7 @@ TEST(KillTest, SigtermStopsRunRenderAndCompareLeavingNoTemporaries) {
 // A process killed with SIGKILL leaves its temporaries; the next writer of the directory
 // (holding its lock) removes those of processes that no longer exist, and nothing else.
 TEST(KillTest, TheNextRunRemovesTheTemporariesOfDeadProcesses) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("trajsim_stale_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
+  const fs::path dir = fresh_dir("stale");
   fs::create_directories(dir / "out");
   const fs::path scenario = dir / "s.yaml";
   write(scenario, scenario_with_hold("1.0"));

@@ -32,10 +32,17 @@ fs::path temp(const std::string& name) {
   return p;
 }
 
-// the sweep in dir: the SCARA move with a 0.1 s hold, profiles x jmax (2 x 3 = 6 runs)
-SweepPlan tiny_sweep(const fs::path& dir) {
+// the sweep in dir: the SCARA move with a 0.1 s hold, profiles x jmax (2 x 3 = 6 runs); with
+// `own_robot` its own copy of the SCARA model (dir/scara.xml), so a test may edit it
+SweepPlan tiny_sweep(const fs::path& dir, bool own_robot = false) {
   std::string scenario = read(source_dir() + "/scenarios/scara_p2p.yaml");
-  scenario.replace(scenario.find("../models"), 9, source_dir() + "/models");
+  if (own_robot) {
+    fs::copy_file(source_dir() + "/models/scara/scara.xml", dir / "scara.xml", fs::copy_options::overwrite_existing);
+    const std::string robot = "../models/scara/scara.xml";
+    scenario.replace(scenario.find(robot), robot.size(), "scara.xml");
+  } else {
+    scenario.replace(scenario.find("../models"), 9, source_dir() + "/models");
+  }
   scenario.replace(scenario.find("hold: 1.0"), 9, "hold: 0.1");
   std::ofstream(dir / "base.yaml") << scenario;
   std::ofstream(dir / "tiny_sweep.yaml") << "name: tiny\nscenario: base.yaml\ngrid:\n"
@@ -44,6 +51,39 @@ SweepPlan tiny_sweep(const fs::path& dir) {
   auto plan = load_sweep((dir / "tiny_sweep.yaml").string());
   EXPECT_TRUE(plan) << plan.error().message;
   return std::move(plan).value();
+}
+
+// a finished sweep in dir/out (dir = temp(name)): its plan and the options that ran it
+struct Finished {
+  fs::path dir;
+  SweepPlan plan;
+  SweepOptions options;
+};
+Finished finished_sweep(const std::string& name, bool own_robot = false) {
+  Finished f;
+  f.dir = temp(name);
+  f.plan = tiny_sweep(f.dir, own_robot);
+  f.options.out_dir = (f.dir / "out").string();
+  EXPECT_TRUE(run_sweep(f.plan, f.options));
+  return f;
+}
+
+// the plan's two shards, run into dir/shard0 and dir/shard1; their directories
+std::vector<std::string> run_two_shards(const SweepPlan& plan, const fs::path& dir) {
+  std::vector<std::string> shard_dirs;
+  for (size_t k = 0; k < 2; ++k) {
+    SweepOptions o;
+    o.out_dir = (dir / ("shard" + std::to_string(k))).string();
+    o.shard = Shard{k, 2};
+    auto r = run_sweep(plan, o);
+    EXPECT_TRUE(r) << r.error().message;
+    if (r) {
+      EXPECT_EQ(r->selected, 3u);  // runs k, k + 2, k + 4
+      EXPECT_EQ(r->executed, 3u);
+    }
+    shard_dirs.push_back(o.out_dir);
+  }
+  return shard_dirs;
 }
 
 const char* kTables[] = {"sweep.csv", "sweep.json", "sweep.md", "plan.json"};
@@ -97,17 +137,7 @@ TEST(ParallelSweepTest, TwoShardsMergedAreTheUnshardedSweep) {
   SweepOptions whole;
   whole.out_dir = (dir / "whole").string();
   ASSERT_TRUE(run_sweep(plan, whole));
-  std::vector<std::string> shard_dirs;
-  for (size_t k = 0; k < 2; ++k) {
-    SweepOptions o;
-    o.out_dir = (dir / ("shard" + std::to_string(k))).string();
-    o.shard = Shard{k, 2};
-    auto r = run_sweep(plan, o);
-    ASSERT_TRUE(r) << r.error().message;
-    EXPECT_EQ(r->selected, 3u);  // runs k, k + 2, k + 4
-    EXPECT_EQ(r->executed, 3u);
-    shard_dirs.push_back(o.out_dir);
-  }
+  const std::vector<std::string> shard_dirs = run_two_shards(plan, dir);
   auto m = merge_sweeps(shard_dirs, (dir / "merged").string());
   ASSERT_TRUE(m) << m.error().message;
   EXPECT_EQ(m->runs, 6u);
@@ -119,47 +149,29 @@ TEST(ParallelSweepTest, TwoShardsMergedAreTheUnshardedSweep) {
   EXPECT_NE(half.error().message.find("r0001"), std::string::npos) << half.error().message;
 }
 
-TEST(ParallelSweepTest, ResumeSkipsCompleteRuns) {
-  const fs::path dir = temp("resume");
-  const SweepPlan plan = tiny_sweep(dir);
-  SweepOptions o;
-  o.out_dir = (dir / "out").string();
-  ASSERT_TRUE(run_sweep(plan, o));
-  const std::string csv = read(dir / "out" / "sweep.csv");
+// --resume of a finished sweep (its table already written): `executed` runs again, `skipped`
+// are adopted, and the table comes out the same bytes
+void expect_resume(const SweepPlan& plan, SweepOptions o, std::size_t executed, std::size_t skipped) {
+  const fs::path table = fs::path(o.out_dir) / "sweep.csv";
+  const std::string csv = read(table);
   o.resume = true;
   auto again = run_sweep(plan, o);
   ASSERT_TRUE(again) << again.error().message;
-  EXPECT_EQ(again->executed, 0u);
-  EXPECT_EQ(again->skipped, 6u);
-  EXPECT_EQ(read(dir / "out" / "sweep.csv"), csv);
+  EXPECT_EQ(again->executed, executed);
+  EXPECT_EQ(again->skipped, skipped);
+  EXPECT_EQ(read(table), csv);
 }
 
-// the tiny sweep in dir with its own copy of the SCARA model (dir/scara.xml), so a test may edit it
-SweepPlan tiny_sweep_own_robot(const fs::path& dir) {
-  fs::copy_file(source_dir() + "/models/scara/scara.xml", dir / "scara.xml", fs::copy_options::overwrite_existing);
-  std::string scenario = read(source_dir() + "/scenarios/scara_p2p.yaml");
-  const std::string robot = "../models/scara/scara.xml";
-  scenario.replace(scenario.find(robot), robot.size(), "scara.xml");
-  scenario.replace(scenario.find("hold: 1.0"), 9, "hold: 0.1");
-  std::ofstream(dir / "base.yaml") << scenario;
-  std::ofstream(dir / "tiny_sweep.yaml") << "name: tiny\nscenario: base.yaml\ngrid:\n"
-                                            "  profile: [trapezoidal, scurve]\n"
-                                            "  profile.jmax: {from: 100, to: 300, step: 100}\n";
-  auto plan = load_sweep((dir / "tiny_sweep.yaml").string());
-  EXPECT_TRUE(plan) << plan.error().message;
-  return std::move(plan).value();
+TEST(ParallelSweepTest, ResumeSkipsCompleteRuns) {
+  const auto [dir, plan, o] = finished_sweep("resume");
+  expect_resume(plan, o, 0, 6);
 }
 
 // #16 class 6: a run is adopted by --resume only when its run.h5 is the one its summary.json
 // records and the summary is this plan's run. Four runs spoiled four ways are run again; the
 // table is the same bytes as before.
 TEST(ParallelSweepTest, ResumeRerunsRunsThatAreNotWholeOrNotThisPlans) {
-  const fs::path dir = temp("resume_verify");
-  const SweepPlan plan = tiny_sweep(dir);
-  SweepOptions o;
-  o.out_dir = (dir / "out").string();
-  ASSERT_TRUE(run_sweep(plan, o));
-  const std::string csv = read(dir / "out" / "sweep.csv");
+  const auto [dir, plan, o] = finished_sweep("resume_verify");
   const fs::path runs = dir / "out" / "runs";
   // r0000: run.h5 truncated to half
   fs::resize_file(runs / "r0000" / "run.h5", fs::file_size(runs / "r0000" / "run.h5") / 2);
@@ -177,20 +189,11 @@ TEST(ParallelSweepTest, ResumeRerunsRunsThatAreNotWholeOrNotThisPlans) {
     text = text.substr(0, at) + "\n}\n";
     std::ofstream(runs / "r0003" / "summary.json") << text;
   }
-  o.resume = true;
-  auto again = run_sweep(plan, o);
-  ASSERT_TRUE(again) << again.error().message;
-  EXPECT_EQ(again->executed, 4u);
-  EXPECT_EQ(again->skipped, 2u);
-  EXPECT_EQ(read(dir / "out" / "sweep.csv"), csv);
+  expect_resume(plan, o, 4, 2);
 }
 
 TEST(ParallelSweepTest, ResumeRefusesRunsWithoutAPlanAndAnotherSweeps) {
-  const fs::path dir = temp("resume_foreign");
-  const SweepPlan plan = tiny_sweep(dir);
-  SweepOptions o;
-  o.out_dir = (dir / "out").string();
-  ASSERT_TRUE(run_sweep(plan, o));
+  auto [dir, plan, o] = finished_sweep("resume_foreign");
   // another sweep's plan: its grid differs
   const std::string stored = read(dir / "out" / "plan.json");
   std::string other = stored;
@@ -217,11 +220,7 @@ TEST(ParallelSweepTest, ResumeRefusesRunsWithoutAPlanAndAnotherSweeps) {
 }
 
 TEST(ParallelSweepTest, ResumeNoticesAnEditedRobotFile) {
-  const fs::path dir = temp("resume_robot");
-  const SweepPlan plan = tiny_sweep_own_robot(dir);
-  SweepOptions o;
-  o.out_dir = (dir / "out").string();
-  ASSERT_TRUE(run_sweep(plan, o));
+  auto [dir, plan, o] = finished_sweep("resume_robot", true);
   // a comment changes nothing the physics uses: the runs still stand
   std::string xml = read(dir / "scara.xml");
   std::ofstream(dir / "scara.xml") << xml + "\n<!-- edited -->\n";
@@ -242,14 +241,7 @@ TEST(ParallelSweepTest, ResumeNoticesAnEditedRobotFile) {
 TEST(ParallelSweepTest, MergeRefusesATruncatedRunAndAnotherSweepsDirectory) {
   const fs::path dir = temp("merge_verify");
   const SweepPlan plan = tiny_sweep(dir);
-  std::vector<std::string> shard_dirs;
-  for (size_t k = 0; k < 2; ++k) {
-    SweepOptions o;
-    o.out_dir = (dir / ("shard" + std::to_string(k))).string();
-    o.shard = Shard{k, 2};
-    ASSERT_TRUE(run_sweep(plan, o));
-    shard_dirs.push_back(o.out_dir);
-  }
+  const std::vector<std::string> shard_dirs = run_two_shards(plan, dir);
   // a re-merge into its own output: allowed, the same bytes
   ASSERT_TRUE(merge_sweeps(shard_dirs, (dir / "merged").string()));
   const std::string csv = read(dir / "merged" / "sweep.csv");
@@ -261,7 +253,7 @@ TEST(ParallelSweepTest, MergeRefusesATruncatedRunAndAnotherSweepsDirectory) {
   SweepOptions whole;
   whole.out_dir = (dir / "other").string();
   fs::create_directories(dir / "other_inputs");
-  const SweepPlan other = tiny_sweep_own_robot(dir / "other_inputs");
+  const SweepPlan other = tiny_sweep(dir / "other_inputs", true);
   ASSERT_TRUE(run_sweep(other, whole));
   auto into_other = merge_sweeps(shard_dirs, (dir / "other").string());
   ASSERT_FALSE(into_other);
@@ -276,11 +268,7 @@ TEST(ParallelSweepTest, MergeRefusesATruncatedRunAndAnotherSweepsDirectory) {
 }
 
 TEST(ParallelSweepTest, AnInterruptedMergeKeepsTheTableItWouldReplace) {
-  const fs::path dir = temp("merge_cancel");
-  const SweepPlan plan = tiny_sweep(dir);
-  SweepOptions o;
-  o.out_dir = (dir / "whole").string();
-  ASSERT_TRUE(run_sweep(plan, o));
+  const auto [dir, plan, o] = finished_sweep("merge_cancel");
   ASSERT_TRUE(merge_sweeps({o.out_dir}, (dir / "merged").string()));
   const std::string csv = read(dir / "merged" / "sweep.csv");
   const std::atomic<bool> cancel{true};  // the signal came before the first run was linked
