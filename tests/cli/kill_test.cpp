@@ -48,19 +48,24 @@ std::string scenario_with_hold(const std::string& hold) {
   return text;
 }
 
-// starts `trajsim run SCENARIO --out DIR --quiet`, stdout and stderr discarded
-pid_t start_run(const fs::path& scenario, const fs::path& out) {
+// starts `trajsim ARGS...`, stdout discarded, stderr into `err` (default discarded)
+pid_t start(const std::vector<std::string>& args, const fs::path& err = "/dev/null") {
   const pid_t pid = fork();
   if (pid == 0) {
-    if (FILE* null = std::fopen("/dev/null", "w")) {
-      dup2(fileno(null), 1);
-      dup2(fileno(null), 2);
-    }
-    execl(TRAJSIM_BIN, TRAJSIM_BIN, "run", scenario.c_str(), "--out", out.c_str(), "--quiet",
-          static_cast<char*>(nullptr));
+    if (FILE* null = std::fopen("/dev/null", "w")) dup2(fileno(null), 1);
+    if (FILE* e = std::fopen(err.c_str(), "w")) dup2(fileno(e), 2);
+    std::vector<char*> argv{const_cast<char*>(TRAJSIM_BIN)};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(TRAJSIM_BIN, argv.data());
     _exit(127);
   }
   return pid;
+}
+
+// starts `trajsim run SCENARIO --out DIR --quiet`, stdout and stderr discarded
+pid_t start_run(const fs::path& scenario, const fs::path& out) {
+  return start({"run", scenario.string(), "--out", out.string(), "--quiet"});
 }
 
 int wait_for(pid_t pid) {
@@ -162,14 +167,7 @@ TEST(KillTest, EightRunsStartedAtOnceIntoOneDirectoryTakeTurnsOrAreRefused) {
   std::vector<fs::path> errs;
   for (int i = 0; i < kRuns; ++i) {
     errs.push_back(dir / ("err" + std::to_string(i)));
-    const pid_t pid = fork();
-    if (pid == 0) {
-      if (FILE* null = std::fopen("/dev/null", "w")) dup2(fileno(null), 1);
-      if (FILE* err = std::fopen(errs.back().c_str(), "w")) dup2(fileno(err), 2);
-      execl(TRAJSIM_BIN, TRAJSIM_BIN, "run", scenario.c_str(), "--out", out.c_str(), static_cast<char*>(nullptr));
-      _exit(127);
-    }
-    pids.push_back(pid);
+    pids.push_back(start({"run", scenario.string(), "--out", out.string()}, errs.back()));
   }
   int ran = 0, refused = 0;
   for (int i = 0; i < kRuns; ++i) {
@@ -227,23 +225,6 @@ std::vector<std::string> temporaries_under(const fs::path& dir) {
     if (it->path().filename().string().find(".tmp-") != std::string::npos) found.push_back(it->path().string());
   }
   return found;
-}
-
-// starts `trajsim ARGS...` (stdout and stderr discarded)
-pid_t start(const std::vector<std::string>& args) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    if (FILE* null = std::fopen("/dev/null", "w")) {
-      dup2(fileno(null), 1);
-      dup2(fileno(null), 2);
-    }
-    std::vector<char*> argv{const_cast<char*>(TRAJSIM_BIN)};
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(TRAJSIM_BIN, argv.data());
-    _exit(127);
-  }
-  return pid;
 }
 
 // #16 class 7: SIGTERM to `run`, `run --render` and `compare` at several moments of their

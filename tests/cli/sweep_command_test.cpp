@@ -98,20 +98,18 @@ TEST(SweepCommandTest, ResumeSkipsFinishedRuns) {
 // byte) and --resume recognises its own runs.
 TEST(SweepCommandTest, TextThatIsNotUtf8RunsAndResumes) {
   const fs::path dir = temp("latin1");
-  const std::string sweep = write_tiny_sweep(dir);
+  const std::string sweep = write_tiny_sweep(dir, 0.1, true);  // its own scara.xml
   std::string scenario =
       "# caf\xe9"
       " (Latin-1)\n" +
       read(dir / "base.yaml");
-  std::string xml = read(trajsim::testing::source_dir() + "/models/scara/scara.xml");
+  std::string xml = read(dir / "scara.xml");
   const auto at = xml.find("<mujoco model=\"");
   ASSERT_NE(at, std::string::npos);
   xml.insert(at + 15,
              "b\xe4"
              "d_");  // the byte 0xe4 (Latin-1 \u00e4), then "d_"
   std::ofstream(dir / "scara.xml") << xml;
-  const auto robot = scenario.find("robot: ");
-  scenario.replace(robot, scenario.find('\n', robot) - robot, "robot: scara.xml");
   std::ofstream(dir / "base.yaml") << scenario;
   const fs::path out = dir / "out";
   auto r = run_command(bin() + " sweep " + sweep + " --out " + out.string());

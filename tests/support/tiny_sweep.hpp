@@ -13,10 +13,19 @@
 namespace trajsim::testing {
 
 /// Writes a tiny sweep into dir: base.yaml, the SCARA move with `hold` [s] after it, and
-/// tiny_sweep.yaml, profiles x jmax (2 x 3 = 6 runs). Returns the sweep file's path.
-inline std::string write_tiny_sweep(const std::filesystem::path& dir, double hold = 0.1) {
+/// tiny_sweep.yaml, profiles x jmax (2 x 3 = 6 runs). With `own_robot` the SCARA model is
+/// copied to dir/scara.xml and base.yaml names that copy, so a test may edit it. Returns the
+/// sweep file's path.
+inline std::string write_tiny_sweep(const std::filesystem::path& dir, double hold = 0.1, bool own_robot = false) {
   std::string scenario = read(source_dir() + "/scenarios/scara_p2p.yaml");
-  scenario.replace(scenario.find("../models"), 9, source_dir() + "/models");
+  if (own_robot) {
+    std::filesystem::copy_file(source_dir() + "/models/scara/scara.xml", dir / "scara.xml",
+                               std::filesystem::copy_options::overwrite_existing);
+    const std::string robot = "../models/scara/scara.xml";
+    scenario.replace(scenario.find(robot), robot.size(), "scara.xml");
+  } else {
+    scenario.replace(scenario.find("../models"), 9, source_dir() + "/models");
+  }
   scenario.replace(scenario.find("hold: 1.0"), 9, "hold: " + std::to_string(hold));
   std::ofstream(dir / "base.yaml") << scenario;
   std::ofstream(dir / "tiny_sweep.yaml") << "name: tiny\nscenario: base.yaml\ngrid:\n"

@@ -49,15 +49,7 @@ Result<Comparison> compare_scenario(const Scenario& s, const std::vector<std::st
   c.scenario = s.name;
   // one writer: the directory locked as soon as it exists (the first run creates it)
   DirectoryLock lock;
-  auto hold = [&]() -> std::optional<Error> {
-    std::error_code ec;
-    if (lock.held() || !fs::is_directory(out_dir, ec)) return std::nullopt;
-    auto l = DirectoryLock::acquire(out_dir);
-    if (!l) return l.error();
-    lock = std::move(l).value();
-    return std::nullopt;
-  };
-  if (auto e = hold()) return *e;
+  if (auto e = lock.hold_once_it_exists(out_dir)) return *e;
   RunOptions ro;
   ro.cancel = cancel;
   for (size_t i = 0; i < profiles.size(); ++i) {
@@ -65,7 +57,7 @@ Result<Comparison> compare_scenario(const Scenario& s, const std::vector<std::st
     auto report = run_scenario(s, profiles[i], (fs::path(out_dir) / profiles[i]).string(), ro);
     if (!report) return report.error();
     if (report->cancelled) return Error{kInterrupted};
-    if (auto e = hold()) return *e;
+    if (auto e = lock.hold_once_it_exists(out_dir)) return *e;
     c.rows.push_back(comparison_row(report->summary, report->out_dir));
     if (progress) progress(i + 1, profiles.size(), profiles[i]);
   }

@@ -129,9 +129,7 @@ Result<StoredPlan> parse_stored_plan(const std::string& text, const std::string&
       count *= static_cast<double>(a.values.size());
     }
     if (count > static_cast<double>(kMaxSweepRuns)) {
-      char count_text[32];
-      std::snprintf(count_text, sizeof count_text, "%.3g", count);
-      return Error{source + ": its grid has " + count_text + " runs; a sweep has at most " +
+      return Error{source + ": its grid has " + format_value("%.3g", count) + " runs; a sweep has at most " +
                    std::to_string(kMaxSweepRuns) + " (not a plan trajsim wrote)"};
     }
     out.runs = expand_grid(out.axes, out.json.at("profile").get<std::string>());
@@ -335,11 +333,7 @@ Result<SweepOutcome> run_sweep(const SweepPlan& plan, const SweepOptions& option
   // one writer: a directory that exists is locked before anything in it is read
   std::error_code ec;
   DirectoryLock lock;
-  if (fs::is_directory(out, ec)) {
-    auto l = DirectoryLock::acquire(out);
-    if (!l) return l.error();
-    lock = std::move(l).value();
-  }
+  if (auto e = lock.hold_once_it_exists(out)) return *e;
 
   // the robots, each loaded once and shared by every worker; their models' digests
   std::map<std::string, Robot> robots;
@@ -469,11 +463,7 @@ Result<SweepOutcome> run_sweep(const SweepPlan& plan, const SweepOptions& option
   // the directory: its plan first, no table until every run is complete
   fs::create_directories(fs::path(out) / "runs", ec);
   if (ec) return Error{out + ": cannot create the output directory (" + ec.message() + ")"};
-  if (!lock.held()) {
-    auto l = DirectoryLock::acquire(out);
-    if (!l) return l.error();
-    lock = std::move(l).value();
-  }
+  if (auto e = lock.hold_once_it_exists(out)) return *e;
   for (const char* f : kTableFiles) fs::remove(fs::path(out) / f, ec);
   if (auto e = write_file_atomic((fs::path(out) / kPlanFile).string(), json_text(plan_j) + "\n")) return *e;
 

@@ -14,6 +14,7 @@
 #include "trajsim/planners/via_points.hpp"
 #include "trajsim/io/atomic_path.hpp"
 #include "trajsim/io/directory_lock.hpp"
+#include "trajsim/io/text.hpp"
 #include "trajsim/records/sha256.hpp"
 #include "trajsim/model/compliance.hpp"
 #include "trajsim/physics/controller.hpp"
@@ -510,9 +511,8 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
   if (!traj) return traj.error();
   // the tracking metrics are sampled at the control period: a period near the move's length
   // leaves them a sample or two (a zero tracking error that measured nothing)
+  const std::string move = format_value("%.4g", traj->duration());  // for the messages below
   if (s.control_period * kMinMoveSamples > traj->duration()) {
-    char move[32];
-    std::snprintf(move, sizeof move, "%.4g", traj->duration());
     return Error{where(s, "control_period") + ": control_period: " + format_number(s.control_period) +
                  " s gives fewer than " + std::to_string(kMinMoveSamples) + " control samples over the " + move +
                  " s move (" + profile + "); the tracking error would go unmeasured"};
@@ -537,17 +537,11 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
     const double rows = std::floor((traj->duration() + s.hold) / s.control_period) + 2;
     const double bytes = rows * static_cast<double>(H5Recorder::row_bytes(robot->dof(), robot->dof()));
     const auto size_text = [](double b) {
-      char buf[32];
-      std::snprintf(buf, sizeof buf, b >= 1e9 ? "%.3g GB" : "%.3g MB", b >= 1e9 ? b / 1e9 : b / 1e6);
-      return std::string(buf);
+      return b >= 1e9 ? format_value("%.3g GB", b / 1e9) : format_value("%.3g MB", b / 1e6);
     };
-    char rows_text[32];
-    std::snprintf(rows_text, sizeof rows_text, "%.3g", rows);
-    char move[32];
-    std::snprintf(move, sizeof move, "%.4g", traj->duration());
     const std::string what = where(s, "hold") + ": hold / control_period: " + format_number(s.hold) + " s after the " +
                              move + " s move, sampled every " + format_number(s.control_period) + " s, records " +
-                             rows_text + " rows, about " + size_text(bytes) + " of run.h5";
+                             format_value("%.3g", rows) + " rows, about " + size_text(bytes) + " of run.h5";
     if (bytes > kMaxRunH5Bytes) return Error{what + "; a run writes at most " + size_text(kMaxRunH5Bytes)};
     // the nearest directory that exists: where the file system's free space is read
     std::error_code ec;
@@ -566,10 +560,9 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
   {
     const double steps = (traj->duration() + s.hold) / s.timestep;
     if (steps > kMaxPhysicsSteps) {
-      char text[64];
-      std::snprintf(text, sizeof text, "%.3g physics steps (%.4g s simulated)", steps, traj->duration() + s.hold);
-      return Error{where(s, "timestep") + ": timestep: " + format_number(s.timestep) + " s gives " + text +
-                   "; a run takes at most " + format_number(kMaxPhysicsSteps) +
+      return Error{where(s, "timestep") + ": timestep: " + format_number(s.timestep) + " s gives " +
+                   format_value("%.3g", steps) + " physics steps (" + format_value("%.4g", traj->duration() + s.hold) +
+                   " s simulated)" + "; a run takes at most " + format_number(kMaxPhysicsSteps) +
                    " (raise the timestep or shorten the hold)"};
     }
   }

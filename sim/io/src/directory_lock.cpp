@@ -9,6 +9,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <map>
 #include <mutex>
 #include <utility>
@@ -44,7 +45,7 @@ Result<DirectoryLock> DirectoryLock::acquire(const std::string& dir) {
     return Error{dir + ": cannot lock the output directory (" + std::strerror(err) + ")"};
   }
   const unsigned long long key = key_of(st);
-  std::lock_guard guard(g_mutex);
+  std::unique_lock guard(g_mutex);
   if (auto it = g_held.find(key); it != g_held.end()) {
     // this process holds it already: one more holder
     ::close(fd);
@@ -68,11 +69,22 @@ Result<DirectoryLock> DirectoryLock::acquire(const std::string& dir) {
     return Error{dir + ": cannot lock the output directory (" + std::strerror(err) + ")"};
   }
   g_held[key] = Held{fd, 1};
-  // the one writer now: what dead processes left here half-written goes
+  guard.unlock();
+  // the one writer now: what dead processes left here half-written goes (the registry's
+  // mutex released: other threads lock their own directories meanwhile)
   remove_stale_temporaries(dir);
   DirectoryLock lock;
   lock.key_ = key;
   return lock;
+}
+
+std::optional<Error> DirectoryLock::hold_once_it_exists(const std::string& dir) {
+  std::error_code ec;
+  if (held() || !std::filesystem::is_directory(dir, ec)) return std::nullopt;
+  auto lock = acquire(dir);
+  if (!lock) return lock.error();
+  *this = std::move(lock).value();
+  return std::nullopt;
 }
 
 void DirectoryLock::release() {

@@ -387,8 +387,6 @@ const Image& draw(Renderer& renderer, RecordedRun& run, double t, const View& ba
   return renderer.render(run.qpos(i), view, deco);
 }
 
-bool cancelled(const RenderOptions& o) { return interrupted(o.cancel); }
-
 // frames of [t0, t1] at fps: t0 + k / fps for k = 0 .. n-1
 long frame_count(double t0, double t1, double fps) { return static_cast<long>(std::floor((t1 - t0) * fps + 1e-6)) + 1; }
 
@@ -510,7 +508,7 @@ Result<RenderOutputs> render_run(const Scenario& s, const std::string& run_dir, 
     Progress progress("render " + run.label(), n, o.quiet);
     std::vector<Trace> traces;
     for (long k = 0; k < n; ++k) {
-      if (cancelled(o)) return Error{kInterrupted};
+      if (interrupted(o.cancel)) return Error{kInterrupted};
       const Image& im = draw(**renderer, run, t0 + k / o.fps, view, o, s.name, true, traces);
       if (video) {
         if (auto e = video->add(im)) return *e;
@@ -532,7 +530,7 @@ Result<RenderOutputs> render_run(const Scenario& s, const std::string& run_dir, 
     progress.finish(out.video.empty() ? "" : ", wrote " + out.video);
   }
   if (o.plots) {
-    if (cancelled(o)) return Error{kInterrupted};
+    if (interrupted(o.cancel)) return Error{kInterrupted};
     auto plots = write_run_plots(run.data(), plot_info(s, *plant, run), (fs::path(run_dir) / "plots").string());
     if (!plots) return plots.error();
     out.plots = std::move(plots).value();
@@ -590,7 +588,7 @@ Result<ComparisonRenderOutputs> render_comparison(const Scenario& s, const Compa
     Image canvas(cols * o.tile_width, rows * o.tile_height, 40, 44, 52);
     std::vector<Trace> traces;
     for (long k = 0; k < n; ++k) {
-      if (cancelled(o)) return Error{kInterrupted};
+      if (interrupted(o.cancel)) return Error{kInterrupted};
       for (int i = 0; i < count; ++i) {
         const Image& tile = draw(**renderer, runs[i], t0 + k / o.fps, view, o, s.name, false, traces);
         canvas.paste(tile, (i % cols) * o.tile_width, (i / cols) * o.tile_height);
@@ -605,7 +603,7 @@ Result<ComparisonRenderOutputs> render_comparison(const Scenario& s, const Compa
 
   // settling, overlaid
   if (o.plots) {
-    if (cancelled(o)) return Error{kInterrupted};
+    if (interrupted(o.cancel)) return Error{kInterrupted};
     std::vector<SettlingSeries> series;
     for (const auto& r : runs) {
       series.push_back(

@@ -1,12 +1,12 @@
 #include "trajsim/scenario/glyph.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <string>
 
+#include "trajsim/io/text.hpp"
 #include "trajsim/planners/bspline5_optimizer.hpp"
 
 namespace trajsim::sim {
@@ -69,19 +69,17 @@ Result<Glyph> omega_glyph(const OmegaSpec& spec) {
   // overflow the step counts (#16 class 5)
   const double via_count = 2 * std::ceil(foot / spec.line_spacing) + std::ceil(arc.length / spec.arc_spacing) + 1;
   if (!(via_count <= static_cast<double>(planners::kMaxOptimizedViaPoints))) {
-    char n[32];
-    std::snprintf(n, sizeof n, "%.3g", via_count);
-    return Error{std::string("arc_spacing / line_spacing: ") + format_number(spec.arc_spacing) + " m / " +
+    return Error{"arc_spacing / line_spacing: " + format_number(spec.arc_spacing) + " m / " +
                  format_number(spec.line_spacing) + " m on a glyph of size " + format_number(spec.size) + " m give " +
-                 n + " via points; a path takes at most " + std::to_string(planners::kMaxOptimizedViaPoints) +
+                 format_value("%.3g", via_count) + " via points; a path takes at most " +
+                 std::to_string(planners::kMaxOptimizedViaPoints) +
                  " (the bspline5 optimizer times every path profile)"};
   }
   const double curve_count = (2 * foot + arc.length) / kCurveSpacing;
   if (!(curve_count <= kMaxCurvePoints)) {
-    char n[32];
-    std::snprintf(n, sizeof n, "%.3g", curve_count);
-    return Error{"size: " + format_number(spec.size) + " m gives an intended curve of " + n +
-                 " points at its 0.5 mm spacing; at most " + format_number(kMaxCurvePoints) + " (a glyph of " +
+    return Error{"size: " + format_number(spec.size) + " m gives an intended curve of " +
+                 format_value("%.3g", curve_count) + " points at its 0.5 mm spacing; at most " +
+                 format_number(kMaxCurvePoints) + " (a glyph of " +
                  format_number(kMaxCurvePoints * kCurveSpacing / (2 * pi)) + " m or so)"};
   }
 

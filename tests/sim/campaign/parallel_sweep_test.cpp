@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "support/files.hpp"
+#include "support/tiny_sweep.hpp"
 #include "trajsim/campaign/compare.hpp"
 
 namespace trajsim::sim {
@@ -23,6 +24,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using trajsim::testing::read;
+using trajsim::testing::expect_same_tables;
 using trajsim::testing::source_dir;
 
 fs::path temp(const std::string& name) {
@@ -32,23 +34,10 @@ fs::path temp(const std::string& name) {
   return p;
 }
 
-// the sweep in dir: the SCARA move with a 0.1 s hold, profiles x jmax (2 x 3 = 6 runs); with
-// `own_robot` its own copy of the SCARA model (dir/scara.xml), so a test may edit it
+// the tiny sweep in dir (support/tiny_sweep.hpp: the SCARA move with a 0.1 s hold, profiles x
+// jmax, 6 runs), loaded; `own_robot`: its own copy of the model, dir/scara.xml
 SweepPlan tiny_sweep(const fs::path& dir, bool own_robot = false) {
-  std::string scenario = read(source_dir() + "/scenarios/scara_p2p.yaml");
-  if (own_robot) {
-    fs::copy_file(source_dir() + "/models/scara/scara.xml", dir / "scara.xml", fs::copy_options::overwrite_existing);
-    const std::string robot = "../models/scara/scara.xml";
-    scenario.replace(scenario.find(robot), robot.size(), "scara.xml");
-  } else {
-    scenario.replace(scenario.find("../models"), 9, source_dir() + "/models");
-  }
-  scenario.replace(scenario.find("hold: 1.0"), 9, "hold: 0.1");
-  std::ofstream(dir / "base.yaml") << scenario;
-  std::ofstream(dir / "tiny_sweep.yaml") << "name: tiny\nscenario: base.yaml\ngrid:\n"
-                                            "  profile: [trapezoidal, scurve]\n"
-                                            "  profile.jmax: {from: 100, to: 300, step: 100}\n";
-  auto plan = load_sweep((dir / "tiny_sweep.yaml").string());
+  auto plan = load_sweep(trajsim::testing::write_tiny_sweep(dir, 0.1, own_robot));
   EXPECT_TRUE(plan) << plan.error().message;
   return std::move(plan).value();
 }
@@ -84,16 +73,6 @@ std::vector<std::string> run_two_shards(const SweepPlan& plan, const fs::path& d
     shard_dirs.push_back(o.out_dir);
   }
   return shard_dirs;
-}
-
-const char* kTables[] = {"sweep.csv", "sweep.json", "sweep.md", "plan.json"};
-
-void expect_same_tables(const fs::path& a, const fs::path& b) {
-  for (const char* f : kTables) {
-    ASSERT_TRUE(fs::exists(a / f)) << a / f;
-    ASSERT_TRUE(fs::exists(b / f)) << b / f;
-    EXPECT_EQ(read(a / f), read(b / f)) << f << " differs between " << a << " and " << b;
-  }
 }
 
 TEST(ParallelSweepTest, OneAndTwoWorkersGiveByteIdenticalTables) {

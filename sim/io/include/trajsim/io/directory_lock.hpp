@@ -8,6 +8,7 @@
 // comparison may lock a directory its caller holds already.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "trajsim/planners/result.hpp"
@@ -28,6 +29,11 @@ class DirectoryLock {
   DirectoryLock& operator=(DirectoryLock&& other) noexcept;
   DirectoryLock(const DirectoryLock&) = delete;
   DirectoryLock& operator=(const DirectoryLock&) = delete;
+
+  /// Locks `dir` into this object unless it holds a lock already, or `dir` does not exist
+  /// yet (then call again once the writer has created it): for a writer whose directory
+  /// appears part-way (a sweep, a comparison). The error is acquire()'s.
+  [[nodiscard]] std::optional<Error> hold_once_it_exists(const std::string& dir);
 
   /// True when this object holds a lock.
   bool held() const { return key_ != 0; }
