@@ -297,6 +297,28 @@ TEST(SummaryJson, ShaperIsOptionalAndRoundTrips) {
   EXPECT_EQ(parse_error(bad), "shaper.duration: missing");
 }
 
+// record: the pair's binding (#16 class 3), written last, optional when reading; its byte
+// count a whole number, and text that is not UTF-8 elsewhere in the summary never throws
+TEST(SummaryJson, RecordIsLastOptionalAndRoundTrips) {
+  Summary s = sample_summary();
+  EXPECT_FALSE(to_json(s).contains("record"));
+  s.record = RunRecord{25951444, std::string(64, 'a'), std::string(64, 'b')};
+  const ordered_json j = to_json(s);
+  EXPECT_EQ(keys(j).back(), "record");
+  EXPECT_EQ(keys(j["record"]), (std::vector<std::string>{"run_h5_bytes", "run_h5_sha256", "inputs_sha256"}));
+  auto back = parse_summary(summary_text(s));
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(*back, s);
+  json bad = as_json(s);
+  bad["record"]["run_h5_bytes"] = 1.5;
+  EXPECT_EQ(parse_error(bad), "record.run_h5_bytes: expected a whole number of bytes");
+  bad = as_json(s);
+  bad["record"].erase("inputs_sha256");
+  EXPECT_EQ(parse_error(bad), "record.inputs_sha256: missing");
+  s.robot = std::string("b\xe4") + "d";  // Latin-1 \u00e4: written as U+FFFD, not an exception
+  EXPECT_EQ(nlohmann::json::parse(summary_text(s))["robot"].get<std::string>(), std::string("b\xef\xbf\xbd") + "d");
+}
+
 TEST(SummaryJson, NonFiniteNumbersAreWrittenAsNullAndReadAsNaN) {
   Summary s = sample_summary();
   s.tracking.tool_rms = kNaN;
