@@ -14,6 +14,7 @@ set(planner_tests
   request_test
   result_test
   shaper_test
+  stop_test
 )
 foreach(t IN LISTS planner_tests)
   trajsim_add_test(${t} SOURCES ${t}.cpp LIBS trajsim::planners LABEL unit)
