@@ -22,6 +22,11 @@ bool has_path(const Comparison& c) {
   return std::any_of(c.rows.begin(), c.rows.end(), [](const ComparisonRow& r) { return r.summary.path.has_value(); });
 }
 
+bool has_stop(const Comparison& c) {
+  return std::any_of(c.rows.begin(), c.rows.end(),
+                     [](const ComparisonRow& r) { return r.summary.disturbances && r.summary.disturbances->stop; });
+}
+
 const ComparisonRow* row_of(const Comparison& c, const std::string& profile) {
   for (const auto& r : c.rows) {
     if (r.summary.profile == profile) return &r;
@@ -100,12 +105,18 @@ nlohmann::ordered_json comparison_json(const Comparison& c) {
 
 std::string comparison_csv(const Comparison& c) {
   std::ostringstream os;
+  const bool stop = has_stop(c);
   os << "profile,ok" << csv_header(result_tables::csv) << (has_path(c) ? csv_header(result_tables::csv_path) : "")
-     << "\n";
+     << (stop ? ",brake" + csv_header(result_tables::csv_stop) : "") << "\n";
   for (const auto& r : c.rows) {
     const auto& s = r.summary;
     os << s.profile << ',' << (s.ok ? "true" : "false") << csv_fields(result_tables::csv, s)
-       << (has_path(c) ? csv_fields(result_tables::csv_path, s) : "") << '\n';
+       << (has_path(c) ? csv_fields(result_tables::csv_path, s) : "");
+    if (stop) {
+      os << ',' << (s.disturbances && s.disturbances->stop ? s.disturbances->stop->brake : "")
+         << csv_fields(result_tables::csv_stop, s);
+    }
+    os << '\n';
   }
   return os.str();
 }
@@ -113,12 +124,19 @@ std::string comparison_csv(const Comparison& c) {
 // compliant robots: the closed-loop modes predicted at the goal, and each profile's ring-down
 static void append_vibration_markdown(std::ostringstream& os, const Comparison& c) {
   const ModelSummary* model = nullptr;
+  const std::string* of = nullptr;
   for (const auto& r : c.rows) {
-    if (r.summary.model && r.summary.model->closed_loop) model = &*r.summary.model;
+    if (r.summary.model && r.summary.model->closed_loop) {
+      model = &*r.summary.model;
+      of = &r.summary.profile;
+    }
   }
   if (model == nullptr) return;
   const ClosedLoopSummary& cl = *model->closed_loop;
-  os << "\n## Vibration\n\nClosed-loop modes at rest at the goal (robot + controller linearized, sampled loop):";
+  // stopped runs come to rest where each stopped, and their modes are there
+  const std::string where = has_stop(c) ? "where " + *of + " stopped (each profile's own: the Stop table)"
+                                        : "at the goal";
+  os << "\n## Vibration\n\nClosed-loop modes at rest " << where << " (robot + controller linearized, sampled loop):";
   for (size_t i = 0; i < cl.goal.frequency.size(); ++i) {
     os << (i == 0 ? " " : ", ") << format_value("%.4g", cl.goal.frequency[i]) << " Hz (zeta "
        << format_value("%.3g", cl.goal.damping_ratio[i]) << ", tool gain " << format_value("%.2g", cl.goal.tool_gain[i])
@@ -136,6 +154,31 @@ static void append_vibration_markdown(std::ostringstream& os, const Comparison& 
   os << "\nRing-down: the largest damped sinusoid of the hold window's tool deviation (matrix pencil fit).\n";
 }
 
+// a stop part-way: how each profile's reference braked and how the robot rang after it
+static void append_stop_markdown(std::ostringstream& os, const Comparison& c) {
+  if (!has_stop(c)) return;
+  const auto& columns = result_tables::stop_markdown;
+  const DisturbanceSummary::Stop* first = nullptr;
+  for (const auto& r : c.rows) {
+    if (r.summary.disturbances && r.summary.disturbances->stop) first = &*r.summary.disturbances->stop;
+    if (first) break;
+  }
+  os << "\n## Stop\n\nAt t = " << format_value("%.4g", first->time)
+     << " s every joint's reference brakes to rest from its state then, time-optimally within amax: jerk_limited "
+        "also within jmax, acceleration_limited with the acceleration stepped (an unbounded jerk). The move ends "
+        "when the last joint is at rest; settling and the ring-down are measured from there, against the rest "
+        "pose, and the predicted modes are the closed loop's at that pose.\n\n"
+     << "| profile | brake |" << markdown_header(columns) << "\n"
+     << "|---|---|" << markdown_rule(columns) << "\n";
+  for (const auto& r : c.rows) {
+    const auto& s = r.summary;
+    const bool stopped = s.disturbances && s.disturbances->stop;
+    os << "| " << s.profile << (s.ok ? "" : " (FAILED)") << " | " << (stopped ? s.disturbances->stop->brake : "—")
+       << " |" << markdown_fields(columns, s) << "\n";
+  }
+  os << "\nTool stopping distance: the reference tool's straight line from the stop's start to rest.\n";
+}
+
 std::string comparison_markdown(const Comparison& c) {
   std::ostringstream os;
   const auto& columns = result_tables::comparison_markdown;
@@ -150,6 +193,7 @@ std::string comparison_markdown(const Comparison& c) {
   os << "\nSettling: from the end of the move until the tool stays within " << format_value("%.3g", band * 1e3)
      << " mm of its target for the rest of the hold window.\n";
   append_vibration_markdown(os, c);
+  append_stop_markdown(os, c);
   if (has_path(c)) {
     const auto& path_columns = result_tables::path_markdown;
     os << "\n## Along the path\n\n"
@@ -196,6 +240,7 @@ std::optional<Error> check_metric_paths(const Scenario& s) {
   all.shaper = ShaperSummary{};
   all.measured_jerk = MeasuredJerk{};
   all.disturbances = DisturbanceSummary{};
+  all.disturbances->stop = DisturbanceSummary::Stop{};
   all.vibration = VibrationSummary{};
   const nlohmann::ordered_json root = to_json(all);
   const std::string src = s.path.empty() ? s.name : s.path;

@@ -214,6 +214,51 @@ std::optional<Error> prepare_disturbances(const Scenario& s, const Robot& compli
   return std::nullopt;
 }
 
+// the brake a stop uses by default: second order for the families whose references already
+// step in acceleration (trapezoidal, lspb, and the cubic at its ends), jerk-limited otherwise
+planners::Brake default_brake(const std::string& family) {
+  return family == "trapezoidal" || family == "lspb" || family == "cubic" ? planners::Brake::acceleration_limited
+                                                                          : planners::Brake::jerk_limited;
+}
+
+// the reference stopped as disturbances.stop says, and what summary.json records of it
+struct StoppedReference {
+  planners::JointTrajectory trajectory;
+  DisturbanceSummary::Stop summary;
+  std::vector<double> rest;  //!< the joints where the stop came to rest
+};
+Result<StoppedReference> stop_reference(const Scenario& s, const Robot& robot, const std::string& profile,
+                                        const planners::JointTrajectory& traj) {
+  const StopSpec& spec = *s.disturbances.stop;
+  const std::string key = where(s) + ":" + std::to_string(spec.line) + ": disturbances.stop";
+  const auto name = parse_profile_name(profile);
+  const planners::Brake brake = spec.brake ? *spec.brake : default_brake(name ? name->family : profile);
+  auto stopped = planners::stop_at(traj, spec.time, scenario_limits(s, robot), brake);
+  if (!stopped) return Error{key + ": " + stopped.error().message + " (" + profile + ")"};
+  DisturbanceSummary::Stop out;
+  out.time = spec.time;
+  out.brake = planners::name(brake);
+  out.planned_duration = traj.duration();
+  out.stop_time = stopped->stop_time;
+  out.joint_distance = stopped->axis_distance;
+  std::vector<double> at(robot.dof()), rest(robot.dof());
+  for (int i = 0; i < robot.dof(); ++i) {
+    at[i] = traj.axis(i).at(spec.time).q;
+    rest[i] = stopped->trajectory.axis(i).end_state().q;
+  }
+  for (int i = 0; i < robot.dof(); ++i) {
+    const auto& joint = robot.joints()[i];
+    if (rest[i] < joint.lower || rest[i] > joint.upper) {
+      return Error{key + ": " + profile + " stopped at " + format_number(spec.time) + " s comes to rest with joint " +
+                   std::to_string(i + 1) + " at " + format_number(rest[i]) + ", outside its limits [" +
+                   format_number(joint.lower) + ", " + format_number(joint.upper) + "]"};
+    }
+  }
+  auto scratch = robot.make_data();
+  out.tool_distance = (tool_position(robot, scratch.get(), rest) - tool_position(robot, scratch.get(), at)).norm();
+  return StoppedReference{std::move(stopped->trajectory), std::move(out), std::move(rest)};
+}
+
 // what summary.json records of the disturbances, as the run applied them
 DisturbanceSummary describe_disturbances(const Scenario& s, const Robot& robot, const RunDisturbances& applied,
                                          const RunOutcome& outcome) {
@@ -509,6 +554,27 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
   auto traj = path_plan ? Result<planners::JointTrajectory>(path_plan->trajectory)
                         : plan_scenario(s, *robot, profile, modes);
   if (!traj) return traj.error();
+  // a stop part-way: from disturbances.stop.time the reference brakes to rest where it is
+  std::optional<DisturbanceSummary::Stop> stop;
+  if (s.disturbances.stop) {
+    auto stopped = stop_reference(s, *robot, profile, *traj);
+    if (!stopped) return stopped.error();
+    stop = stopped->summary;
+    traj = std::move(stopped->trajectory);
+    // the robot comes to rest where the stop leaves it: the settling target, and the modes
+    // summary.json gives "at the goal", are there
+    Scenario at_rest = s;
+    at_rest.goal = stopped->rest;
+    if (auto e = goal_rest.set(at_rest.goal)) return Error{where(s) + ": disturbances.stop: at rest: " + e->message};
+    auto stopped_model = describe_model(*plant, at_rest, goal_rest.deflection());
+    if (!stopped_model) return Error{where(s) + ": disturbances.stop: at rest: " + stopped_model.error().message};
+    if (!stopped_model->passive_joints.empty()) {
+      auto closed = describe_closed_loop(*plant, *compliant, at_rest);
+      if (!closed) return Error{where(s) + ": disturbances.stop: closed-loop modes at rest: " + closed.error().message};
+      stopped_model->closed_loop = std::move(closed).value();
+    }
+    model = std::move(stopped_model);
+  }
   // the tracking metrics are sampled at the control period: a period near the move's length
   // leaves them a sample or two (a zero tracking error that measured nothing)
   const std::string move = format_value("%.4g", traj->duration());  // for the messages below
@@ -657,6 +723,7 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
   if (jerk) report.summary.measured_jerk = jerk->finish();
   if (s.disturbances.present) {
     report.summary.disturbances = describe_disturbances(s, *robot, disturbances, outcome);
+    report.summary.disturbances->stop = stop;
   }
   // the pair: run.h5 complete, then summary.json naming its bytes and digest, renamed as one unit
   auto h5 = (*recorder)->close();

@@ -16,6 +16,28 @@ Opt of(const std::optional<Group>& g, F f) {
   return g ? Opt(f(*g)) : std::nullopt;
 }
 
+// of the closed-loop modes at the goal, the member of the one nearest the ring's frequency
+Opt nearest_mode(const Summary& s, std::vector<double> ModeTable::*member) {
+  if (!s.vibration || !s.model || !s.model->closed_loop) return std::nullopt;
+  const ModeTable& goal = s.model->closed_loop->goal;
+  std::optional<std::size_t> best;
+  for (std::size_t i = 0; i < goal.frequency.size() && i < (goal.*member).size(); ++i) {
+    if (!best || std::abs(goal.frequency[i] - s.vibration->frequency) <
+                     std::abs(goal.frequency[*best] - s.vibration->frequency)) {
+      best = i;
+    }
+  }
+  return best ? Opt((goal.*member)[*best]) : std::nullopt;
+}
+
+using Stop = DisturbanceSummary::Stop;
+
+// a member of the stop group, unset without one
+Opt stop_of(const Summary& s, double Stop::*member) {
+  if (!s.disturbances || !s.disturbances->stop) return std::nullopt;
+  return (*s.disturbances->stop).*member;
+}
+
 }  // namespace
 
 std::optional<double> cycle_time(const Summary& s) {
@@ -79,6 +101,16 @@ const std::vector<ResultColumn>& result_columns() {
        [](const Summary& s) { return of(s.vibration, [](const auto& v) { return v.amplitude; }); }, "%.4g", 1e3},
       {"ring_amplitude_end", "envelope at T + hold [mm]", "m",
        [](const Summary& s) { return of(s.vibration, [](const auto& v) { return v.amplitude_end; }); }, "%.3g", 1e3},
+      // the closed-loop mode (predicted at rest at the goal) nearest the measured ring: the check
+      // that the robot rings where the model says
+      {"ring_mode_frequency", "predicted mode nearest the ring [Hz]", "Hz",
+       [](const Summary& s) -> Opt { return nearest_mode(s, &ModeTable::frequency); }},
+      {"ring_mode_damping_ratio", "its zeta", "1",
+       [](const Summary& s) -> Opt { return nearest_mode(s, &ModeTable::damping_ratio); }, "%.3g"},
+      // a stop part-way (summary.json disturbances.stop)
+      {"stop_time", "stop [s]", "s", [](const Summary& s) -> Opt { return stop_of(s, &Stop::stop_time); }, "%.4f"},
+      {"stop_distance", "tool stopping distance [mm]", "m",
+       [](const Summary& s) -> Opt { return stop_of(s, &Stop::tool_distance); }, "%.4g", 1e3},
   };
   return columns;
 }
@@ -114,6 +146,12 @@ const std::vector<const char*> path_markdown = {"execution_time",
                                                 "reference_max_deviation",
                                                 "peak_torque",
                                                 "peak_fraction_max"};
+const std::vector<const char*> csv_stop = {
+    "stop_time",          "stop_distance",       "ring_amplitude",         "ring_frequency",
+    "ring_damping_ratio", "ring_mode_frequency", "ring_mode_damping_ratio"};
+const std::vector<const char*> stop_markdown = {"stop_time",          "stop_distance",       "settling_time",
+                                                "residual_pp",        "ring_amplitude",      "ring_frequency",
+                                                "ring_damping_ratio", "ring_mode_frequency", "ring_mode_damping_ratio"};
 const std::vector<const char*> vibration_markdown = {"ring_frequency", "ring_damping_ratio", "ring_amplitude",
                                                      "ring_amplitude_end"};
 const std::vector<const char*> sweep_markdown = {"move_time",   "settling_time", "cycle_time",

@@ -353,6 +353,19 @@ Result<Summary> read_summary(const J& j) {
       c.applied_at = r.optional_number(*pc, at, "applied_at");
       d.payload_change = c;
     }
+    // (summaries before the stop disturbance have no "stop")
+    if (const J* st = di.is_object() && di.contains("stop") ? r.get(di, "disturbances", "stop") : nullptr;
+        st != nullptr && !st->is_null()) {
+      const std::string at = "disturbances.stop";
+      DisturbanceSummary::Stop c;
+      c.time = r.number(*st, at, "time");
+      c.brake = r.text(*st, at, "brake");
+      c.planned_duration = r.number(*st, at, "planned_duration");
+      c.stop_time = r.number(*st, at, "stop_time");
+      c.joint_distance = r.numbers(*st, at, "joint_distance");
+      c.tool_distance = r.number(*st, at, "tool_distance");
+      d.stop = std::move(c);
+    }
     s.disturbances = std::move(d);
   }
 
@@ -653,6 +666,16 @@ ordered_json to_json(const Summary& s) {
       pc["time"] = number(d.payload_change->time);
       pc["mass"] = number(d.payload_change->mass);
       pc["applied_at"] = number(d.payload_change->applied_at);
+    }
+    di["stop"] = nullptr;
+    if (d.stop) {
+      ordered_json& st = di["stop"];
+      st["time"] = number(d.stop->time);
+      st["brake"] = d.stop->brake;
+      st["planned_duration"] = number(d.stop->planned_duration);
+      st["stop_time"] = number(d.stop->stop_time);
+      st["joint_distance"] = numbers(d.stop->joint_distance);
+      st["tool_distance"] = number(d.stop->tool_distance);
     }
   }
   if (s.vibration) {

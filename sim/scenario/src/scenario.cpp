@@ -331,7 +331,9 @@ Err read_render(const YamlReader& r, const YAML::Node& n, RenderSpec& v) {
 
 // sensor noise, torque pulses, a payload change: each checked against its rule
 Err read_disturbances(const YamlReader& r, const YAML::Node& n, DisturbanceSpec& d) {
-  if (auto e = r.known_keys(n, "disturbances", {"sensor_noise", "torque_impulses", "payload_change"})) return e;
+  if (auto e = r.known_keys(n, "disturbances", {"sensor_noise", "torque_impulses", "payload_change", "stop"})) {
+    return e;
+  }
   d.present = true;
   auto non_negative = [&](const YAML::Node& v, const std::string& path, double& out) -> Err {
     if (auto e = r.number(v, path, out)) return e;
@@ -408,6 +410,24 @@ Err read_disturbances(const YamlReader& r, const YAML::Node& n, DisturbanceSpec&
     if (auto e = non_negative(pc["time"], path + ".time", change.time)) return e;
     if (auto e = non_negative(pc["mass"], path + ".mass", change.mass)) return e;
     d.payload_change = change;
+  }
+  if (present(n["stop"])) {
+    const YAML::Node st = n["stop"];
+    const std::string path = "disturbances.stop";
+    if (auto e = r.known_keys(st, path, {"time", "brake"})) return e;
+    StopSpec stop;
+    stop.line = st.Mark().line + 1;
+    if (!present(st["time"])) return r.error(st, path + ".time", "missing");
+    if (auto e = r.positive(st["time"], path + ".time", stop.time)) return e;
+    if (present(st["brake"])) {
+      const YAML::Node b = st["brake"];
+      const std::string name = b.IsScalar() ? b.Scalar() : "";
+      stop.brake = planners::brake_from_name(name);
+      if (!stop.brake) {
+        return r.error(b, path + ".brake", "'" + name + "' is not a brake (jerk_limited, acceleration_limited)");
+      }
+    }
+    d.stop = stop;
   }
   return std::nullopt;
 }

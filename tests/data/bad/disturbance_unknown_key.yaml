@@ -1,4 +1,4 @@
-# expect: disturbance_unknown_key.yaml:8: disturbances.torque_impulse: unknown key (known here: sensor_noise, torque_impulses, payload_change)
+# expect: disturbance_unknown_key.yaml:8: disturbances.torque_impulse: unknown key (known here: sensor_noise, torque_impulses, payload_change, stop)
 robot: ../../../models/ur5/ur5.urdf
 start: [0.0, -1.2, 1.0, -1.4, -1.57, 0.0]
 goal:  [1.0, -0.6, 0.4, -1.2, -1.0, 0.8]

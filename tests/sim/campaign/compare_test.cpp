@@ -199,6 +199,38 @@ TEST(CompareTest, CsvAndMarkdownOfTheHandComparison) {
   EXPECT_NE(md.find("| septic (FAILED) |"), std::string::npos) << md;
   EXPECT_NE(md.find("\nseptic failed: boom\n"), std::string::npos) << md;
   EXPECT_EQ(md.find("## Along the path"), std::string::npos);
+  EXPECT_EQ(md.find("## Stop"), std::string::npos);
+}
+
+TEST(CompareTest, StoppedRunsGetTheStopColumnsAndTable) {
+  Comparison c = hand_comparison();
+  c.rows.resize(2);
+  // quintic stopped with a jerk-limited brake and rang at 13.2 Hz; the modes at its rest pose
+  // are 10.4 and 13.18 Hz: the nearer one is named. scurve: no stop group (a mix is shown as —)
+  Summary& q = c.rows[0].summary;
+  q.disturbances = DisturbanceSummary{};
+  q.disturbances->stop = DisturbanceSummary::Stop{0.5, "jerk_limited", 1.25, 0.35, {0.2, 0.1}, 0.2036};
+  q.vibration = VibrationSummary{13.2, 0.055, 1.2e-4, 1e-6, 4.5};
+  q.model = ModelSummary{};
+  q.model->closed_loop = ClosedLoopSummary{};
+  q.model->closed_loop->goal.frequency = {10.4, 13.18};
+  q.model->closed_loop->goal.damping_ratio = {0.0525, 0.0552};
+  q.model->closed_loop->goal.tool_gain = {1.0, 0.82};
+  const std::string csv = comparison_csv(c);
+  const std::string header = csv.substr(0, csv.find('\n'));
+  EXPECT_NE(header.find(",energy,brake,stop_time,stop_distance,ring_amplitude,ring_frequency,ring_damping_ratio,"
+                        "ring_mode_frequency,ring_mode_damping_ratio"),
+            std::string::npos)
+      << header;
+  EXPECT_NE(csv.find(",jerk_limited,0.35,0.2036,0.00012,13.2,0.055,13.18,0.0552\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\nscurve,true,1.4,0.2,1.6,true,0.002,0,,0,0,0,0,0,,,,,,,,\n"), std::string::npos) << csv;
+  const std::string md = comparison_markdown(c);
+  EXPECT_NE(md.find("## Stop\n\nAt t = 0.5 s every joint's reference brakes to rest"), std::string::npos) << md;
+  EXPECT_NE(md.find("| quintic | jerk_limited | 0.3500 | 203.6 | 0.2000 | 0 | 0.12 | 13.2 | 0.055 | 13.18 | 0.0552 |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| scurve | — | — | — |"), std::string::npos) << md;
+  EXPECT_NE(md.find("Closed-loop modes at rest where quintic stopped"), std::string::npos) << md;
 }
 
 }  // namespace

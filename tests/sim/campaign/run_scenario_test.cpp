@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
@@ -359,6 +360,55 @@ TEST(RunScenarioTest, TheMaxJerkObjectiveKeepsTheTimeAndLowersTheJerkBound) {
   EXPECT_NE(bad.error().message.find("profile.jerk_objective: 'peak' is not an objective (integral, max)"),
             std::string::npos)
       << bad.error().message;
+}
+
+TEST(RunScenarioTest, AStopBrakesTheReferenceToRestAndSettlesThere) {
+  // ur5_p2p's S-curve cruises the shoulder pan at vmax = 1.5 rad/s from 0.35 s to past 0.6 s;
+  // stopped at 0.5 s, the jerk-limited brake (the S-curve's default) takes vmax / amax +
+  // amax / jmax = 0.25 + 0.1 = 0.35 s on that joint and runs vmax (vmax / amax + amax / jmax)
+  // / 2 = 0.2625 rad (a brake symmetric in time about its middle); the others are slower and
+  // stop sooner. acceleration_limited: vmax / amax = 0.25 s and 0.1875 rad.
+  for (const auto& [brake, stop_time, distance] :
+       {std::tuple{std::optional<planners::Brake>{}, 0.35, 0.2625},
+        std::tuple{std::optional<planners::Brake>{planners::Brake::acceleration_limited}, 0.25, 0.1875}}) {
+    Scenario s = ur5_short();
+    s.disturbances.present = true;
+    s.disturbances.stop = StopSpec{0, 0.5, brake};
+    const std::string out = temp_dir("stopped");
+    auto r = run_scenario(s, "scurve", out);
+    ASSERT_TRUE(r) << r.error().message;
+    ASSERT_TRUE(r->summary.ok) << *r->summary.error;
+    ASSERT_TRUE(r->summary.disturbances && r->summary.disturbances->stop);
+    const auto& st = *r->summary.disturbances->stop;
+    EXPECT_EQ(st.brake, brake ? "acceleration_limited" : "jerk_limited");
+    EXPECT_NEAR(st.stop_time, stop_time, 1e-12);
+    EXPECT_NEAR(st.joint_distance[0], distance, 1e-12);
+    EXPECT_NEAR(r->summary.duration, 0.5 + stop_time, 1e-12);
+    EXPECT_NEAR(st.planned_duration, 1.0166666666666666, 1e-9);  // ur5_p2p's S-curve, unstopped
+    EXPECT_GT(st.tool_distance, 0.05);
+    // the recorded reference: the planned one until 0.5 s, then at rest short of the goal
+    auto run = read_run_h5(out + "/run.h5");
+    ASSERT_TRUE(run) << run.error().message;
+    const size_t last = run->rows() - 1;
+    EXPECT_EQ(run->qd_ref(last, 0), 0);
+    EXPECT_LT(run->q_ref(last, 0), ur5_short().goal[0] - 0.1);
+    // the settling target is the rest pose: the PD-held rigid arm settles there
+    EXPECT_TRUE(r->summary.settling.settled);
+    EXPECT_LT(r->summary.settling.overshoot, 0.01);
+    auto back = parse_summary(read(out + "/summary.json"));
+    ASSERT_TRUE(back) << back.error().message;
+    EXPECT_EQ(back->disturbances, r->summary.disturbances);
+  }
+  // a stop after the move is refused, naming the key and the move
+  Scenario late = ur5_short();
+  late.disturbances.present = true;
+  late.disturbances.stop = StopSpec{7, 1.5, std::nullopt};
+  auto r = run_scenario(late, "scurve", temp_dir("stopped_late"));
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find(":7: disturbances.stop: stop time = 1.5 s: must be after the start and before "
+                                   "the end of the 1.0166666666666"),
+            std::string::npos)
+      << r.error().message;
 }
 
 TEST(RunScenarioTest, ShaperOnTheDominantModeStopsItsRinging) {

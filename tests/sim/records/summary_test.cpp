@@ -249,10 +249,14 @@ TEST(SummaryJson, DisturbancesAreOptionalAndRoundTrip) {
   d.sensor_noise = DisturbanceSummary::Noise{{1e-4, 2e-4, 0}, {1e-3, 1e-3, 1e-3}, 18446744073709551615ull};
   d.torque_impulses = {{1, "shoulder", 0.5, 0.01, 20, 10, 0.2}, {0, "base", 0.25, 0.0015, -3.5, 2, -0.007}};
   d.payload_change = DisturbanceSummary::PayloadChange{0.8, 2.0, 0.8};
+  d.stop = DisturbanceSummary::Stop{0.5, "jerk_limited", 1.0167, 0.35, {0.26, -0.086, 0.0}, 0.2036};
   s.disturbances = d;
   const ordered_json j = to_json(s);
   EXPECT_EQ(keys(j).back(), "disturbances");
-  EXPECT_EQ(keys(j["disturbances"]), (std::vector<std::string>{"sensor_noise", "torque_impulses", "payload_change"}));
+  EXPECT_EQ(keys(j["disturbances"]),
+            (std::vector<std::string>{"sensor_noise", "torque_impulses", "payload_change", "stop"}));
+  EXPECT_EQ(keys(j["disturbances"]["stop"]), (std::vector<std::string>{"time", "brake", "planned_duration", "stop_time",
+                                                                       "joint_distance", "tool_distance"}));
   EXPECT_EQ(keys(j["disturbances"]["torque_impulses"][0]),
             (std::vector<std::string>{"joint", "name", "time", "duration", "torque", "steps", "impulse"}));
   auto back = parse_summary(summary_text(s));
@@ -266,7 +270,14 @@ TEST(SummaryJson, DisturbancesAreOptionalAndRoundTrip) {
   s.disturbances->payload_change = DisturbanceSummary::PayloadChange{9.0, 1.0, std::nullopt};
   EXPECT_TRUE(to_json(s)["disturbances"]["sensor_noise"].is_null());
   EXPECT_TRUE(to_json(s)["disturbances"]["payload_change"]["applied_at"].is_null());
+  EXPECT_TRUE(to_json(s)["disturbances"]["stop"].is_null());
   back = parse_summary(summary_text(s));
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(*back, s);
+  // summaries written before the stop disturbance have no "stop": read as none
+  json older = as_json(s);
+  older["disturbances"].erase("stop");
+  back = summary_from_json(older);
   ASSERT_TRUE(back.ok()) << back.error().message;
   EXPECT_EQ(*back, s);
   // when present, every key is required
@@ -278,6 +289,9 @@ TEST(SummaryJson, DisturbancesAreOptionalAndRoundTrip) {
   EXPECT_EQ(parse_error(bad), "disturbances.sensor_noise.velocity: 2 entries, expected 3 (as tracking.joint_rms)");
   bad["disturbances"]["sensor_noise"]["seed"] = -1;
   EXPECT_EQ(parse_error(bad), "disturbances.sensor_noise.seed: expected a whole number >= 0, got number");
+  bad = as_json(s);
+  bad["disturbances"]["stop"] = {{"time", 0.5}, {"brake", "jerk_limited"}, {"planned_duration", 1}, {"stop_time", 0.3}};
+  EXPECT_EQ(parse_error(bad), "disturbances.stop.joint_distance: missing");
 }
 
 TEST(SummaryJson, ShaperIsOptionalAndRoundTrips) {

@@ -246,6 +246,7 @@ TEST(ScenarioTest, DisturbancesBlock) {
     - {joint: 1, time: 0.5, duration: 0.01, torque: -20}
     - {joint: elbow, time: 0, duration: 1.5e-3, torque: 3}
   payload_change: {time: 0.8, mass: 2}
+  stop: {time: 0.6, brake: acceleration_limited}
 )";
   auto s = parse_scenario(yaml, "s.yaml");
   ASSERT_TRUE(s) << s.error().message;
@@ -268,6 +269,14 @@ TEST(ScenarioTest, DisturbancesBlock) {
   ASSERT_TRUE(d.payload_change);
   EXPECT_EQ(d.payload_change->time, 0.8);
   EXPECT_EQ(d.payload_change->mass, 2.0);
+  ASSERT_TRUE(d.stop);
+  EXPECT_EQ(d.stop->time, 0.6);
+  EXPECT_EQ(d.stop->brake, planners::Brake::acceleration_limited);
+  EXPECT_EQ(d.stop->line, 15);
+  // the brake is optional: unset, the run takes the family's
+  auto stop = parse_scenario(std::string(kMinimal) + "disturbances:\n  stop: {time: 0.5}\n", "s.yaml");
+  ASSERT_TRUE(stop) << stop.error().message;
+  EXPECT_FALSE(stop->disturbances.stop->brake);
   // each part optional; none at all without the block; the noise's defaults
   auto only = parse_scenario(std::string(kMinimal) + "disturbances:\n  sensor_noise: {position: 1e-5}\n", "s.yaml");
   ASSERT_TRUE(only) << only.error().message;
@@ -275,6 +284,7 @@ TEST(ScenarioTest, DisturbancesBlock) {
   EXPECT_EQ(only->disturbances.sensor_noise->seed, 0u);
   EXPECT_TRUE(only->disturbances.torque_impulses.empty());
   EXPECT_FALSE(only->disturbances.payload_change);
+  EXPECT_FALSE(only->disturbances.stop);
   EXPECT_FALSE(parse_scenario(kMinimal, "s.yaml")->disturbances.present);
 }
 
@@ -282,7 +292,7 @@ TEST(ScenarioTest, DisturbanceMistakesNameTheLine) {
   const std::string base = std::string(kMinimal) + "disturbances:\n";
   EXPECT_EQ(error_of(base + "  sensor_nosie: {position: 1}\n"),
             "s.yaml:7: disturbances.sensor_nosie: unknown key (known here: sensor_noise, torque_impulses, "
-            "payload_change)");
+            "payload_change, stop)");
   EXPECT_EQ(error_of(base + "  sensor_noise: {position: 1, sigma: 2}\n"),
             "s.yaml:7: disturbances.sensor_noise.sigma: unknown key (known here: position, velocity, seed)");
   EXPECT_EQ(error_of(base + "  sensor_noise:\n    velocity: [1e-3, -1e-3]\n"),
@@ -313,6 +323,12 @@ TEST(ScenarioTest, DisturbanceMistakesNameTheLine) {
   EXPECT_EQ(error_of(base + "  payload_change: {time: 0.8, mass: -2}\n"),
             "s.yaml:7: disturbances.payload_change.mass: -2 must not be negative");
   EXPECT_EQ(error_of(base + "  payload_change: {mass: 2}\n"), "s.yaml:7: disturbances.payload_change.time: missing");
+  EXPECT_EQ(error_of(base + "  stop: {brake: jerk_limited}\n"), "s.yaml:7: disturbances.stop.time: missing");
+  EXPECT_EQ(error_of(base + "  stop: {time: 0}\n"), "s.yaml:7: disturbances.stop.time: 0 must be positive");
+  EXPECT_EQ(error_of(base + "  stop: {time: 0.5, brake: hard}\n"),
+            "s.yaml:7: disturbances.stop.brake: 'hard' is not a brake (jerk_limited, acceleration_limited)");
+  EXPECT_EQ(error_of(base + "  stop: {time: 0.5, at: 1}\n"),
+            "s.yaml:7: disturbances.stop.at: unknown key (known here: time, brake)");
 }
 
 TEST(ScenarioTest, DisturbancesAgainstTheRobot) {

@@ -49,6 +49,10 @@ extern const std::vector<const char*> comparison_markdown;
 extern const std::vector<const char*> path_markdown;
 /// comparison.md's "Vibration" table (runs whose hold window rings)
 extern const std::vector<const char*> vibration_markdown;
+/// comparison.csv's extra columns when the runs were stopped part-way (disturbances.stop)
+extern const std::vector<const char*> csv_stop;
+/// comparison.md's "Stop" table
+extern const std::vector<const char*> stop_markdown;
 /// sweep.md (both sweep commands)
 extern const std::vector<const char*> sweep_markdown;
 /// report.html's comparison table

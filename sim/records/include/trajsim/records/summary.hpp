@@ -177,9 +177,22 @@ struct DisturbanceSummary {
     std::optional<double> applied_at;  //!< start of the first step with it [s]; null: the run ended before
     bool operator==(const PayloadChange&) const = default;
   };
+  /// "stop": the reference braked to rest part-way (planners/stop.hpp).
+  struct Stop {
+    double time = 0;                     //!< when the brake began [s], as given
+    std::string brake;                   //!< "jerk_limited" or "acceleration_limited"
+    double planned_duration = 0;         //!< the move as planned, without the stop [s]
+    double stop_time = 0;                //!< from `time` until every joint is at rest [s]
+    std::vector<double> joint_distance;  //!< per joint, rest - position at `time` [rad] or [m]
+    /// Straight-line distance of the reference's tool from `time` to rest [m] (the tool of
+    /// the kinematic model, undeflected).
+    double tool_distance = 0;
+    bool operator==(const Stop&) const = default;
+  };
   std::optional<Noise> sensor_noise;            //!< null when not given
   std::vector<Impulse> torque_impulses;         //!< empty when none
   std::optional<PayloadChange> payload_change;  //!< null when not given
+  std::optional<Stop> stop;                     //!< null when not given (absent in older summaries)
 
   bool operator==(const DisturbanceSummary&) const = default;
 };

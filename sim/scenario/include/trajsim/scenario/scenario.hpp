@@ -14,6 +14,7 @@
 
 #include "trajsim/planners/result.hpp"
 #include "trajsim/planners/shaper.hpp"
+#include "trajsim/planners/stop.hpp"
 #include "trajsim/scenario/cartesian_path.hpp"
 
 namespace trajsim::sim {
@@ -189,12 +190,24 @@ struct PayloadChangeSpec {
   double mass = 0;  //!< [kg], >= 0, replacing payload.mass
 };
 
+/// The reference stops at `time` (`disturbances.stop`): from there every joint brakes to
+/// rest from its current state, time-optimally within profile.amax (and jmax), and the run's
+/// move ends when the last joint is at rest (planners/stop.hpp). `brake` unset: by the
+/// profile's family, acceleration_limited for those whose references step in acceleration
+/// (trapezoidal, lspb, cubic), jerk_limited for the others.
+struct StopSpec {
+  int line = 0;                          //!< line in the scenario file, for messages
+  double time = 0;                       //!< [s], > 0, within the planned move
+  std::optional<planners::Brake> brake;  //!< unset: by the family
+};
+
 /// Faults to compare controllers under (`disturbances:`); every part optional.
 struct DisturbanceSpec {
   bool present = false;  //!< the scenario has a `disturbances:` block
   std::optional<SensorNoiseSpec> sensor_noise;
   std::vector<TorqueImpulseSpec> torque_impulses;
   std::optional<PayloadChangeSpec> payload_change;
+  std::optional<StopSpec> stop;
 };
 
 /// How `--render` films the runs (`render:`); the command line overrides the
