@@ -35,6 +35,26 @@
 namespace trajsim::planners {
 namespace {
 
+// the request in full, for the "please report" messages: every digit, to reproduce it
+std::string request_text(const StateMove& m, const KinematicLimits& l) {
+  std::string t;
+  for (auto [name, v] : {std::pair{"q0", m.q0},
+                         {"v0", m.v0},
+                         {"a0", m.a0},
+                         {"qf", m.qf},
+                         {"vf", m.vf},
+                         {"af", m.af},
+                         {"vmax", l.vmax},
+                         {"amax", l.amax},
+                         {"jmax", l.jmax}}) {
+    t += (t.empty() ? "" : " ");
+    t += name;
+    t += " ";
+    t += format_number(v);
+  }
+  return t;
+}
+
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Tolerances of the normalized solver (units amax = jmax = 1):
@@ -825,7 +845,13 @@ double position_residual(const Norm& n, const Seven& s) {
 //   jerk -1 to a plateau p1 below a0, -1 for y, +1 to af (a start at amax slowed down):
 //   p1^2 + (Tn - a0 - af) p1 + (a0^2 + af^2)/2 + v0 - vf - y^2 = 0, sampled over y;
 //   jerk +1 for p2 + y - a0, -1 for y, a plateau at p2, -1 to af (its mirror in time):
-//   p2^2 - (Tn + a0 + af) p2 + (a0^2 + af^2)/2 - v0 + vf - y^2 = 0, sampled over y.
+//   p2^2 - (Tn + a0 + af) p2 + (a0^2 + af^2)/2 - v0 + vf - y^2 = 0, sampled over y;
+//   jerk +1, -1, +1, -1 with its first or last peak at amax, held there (a start moving fast
+//   toward the target that must slow down, dip and brake at the limit: between the cruise
+//   fits, which end when the cruise shrinks to nothing, and the plateau fits), sampled over
+//   the dip p2, or with both peaks held there, sampled over how the plateaus share their
+//   time (derived below). (Missing until the via-point S-curve met them: 115 of 4,717,204
+//   random fits found no profile before, 21 with the one-peak cases, 0 with all three.)
 bool fit_other_one_direction(const Norm& n, double Tn, int grid, Seven& out) {
   const double a0 = n.a0, af = n.af, v0 = n.v0, vf = n.vf;
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -859,7 +885,44 @@ bool fit_other_one_direction(const Norm& n, double Tn, int grid, Seven& out) {
     };
     if (sampled_fit(slowed_end, 0, 2, grid, n, Tn, out)) return true;
   }
-  return false;
+  // jerk +1, -1, +1, -1 with the first or the last peak at the limit 1 and a plateau there:
+  // with the plateau's length from the duration, the velocity condition is, in both,
+  //   (p - 1)^2 - (p2 - 1)^2 = K = vf - v0 - Tn + 1 - a0 - af + (a0^2 + af^2)/2
+  // for the other peak p (<= 1: the root 1 - sqrt), sampled over the dip p2
+  const double K = vf - v0 - Tn + 1 - a0 - af + 0.5 * (a0 * a0 + af * af);
+  // the peak is real for p2 <= 1 - sqrt(-K): sampled up to that edge, where the root often lies
+  // (sampled past it, the last finite sample and the first NaN hide the sign change)
+  const double hi = K < 0 ? 1 - std::sqrt(-K) : 1;
+  if (!(hi > -1)) return false;
+  // (sampled on [-1, hi] only: a negative d there is rounding at the edge)
+  auto last_at_limit = [&](double p2, Seven& s) {
+    const double d = std::max(0.0, K + (p2 - 1) * (p2 - 1));
+    const double p1 = 1 - std::sqrt(d);
+    s.t = {p1 - a0, 0, p1 - p2, 0, 1 - p2, Tn - 2 * p1 + 2 * p2 - 2 + a0 + af, 1 - af};
+    s.j = {1, 0, -1, 0, 1, 0, -1};
+    return position_residual(n, s);
+  };
+  if (sampled_fit(last_at_limit, -1, hi, grid, n, Tn, out)) return true;
+  auto first_at_limit = [&](double p2, Seven& s) {
+    const double d = std::max(0.0, K + (p2 - 1) * (p2 - 1));
+    const double p3 = 1 - std::sqrt(d);
+    s.t = {1 - a0, Tn - 2 + a0 + af + 2 * p2 - 2 * p3, 1 - p2, 0, p3 - p2, 0, p3 - af};
+    s.j = {1, 0, -1, 0, 1, 0, -1};
+    return position_residual(n, s);
+  };
+  if (sampled_fit(first_at_limit, -1, hi, grid, n, Tn, out)) return true;
+  // both peaks at the limit, each held: the duration and the velocity condition then fix the
+  // dip at the edge p2 = 1 - sqrt(-K) and the plateaus' sum S = Tn - 4 + a0 + af + 2 p2; the
+  // first plateau's share x of S is sampled
+  if (K > 0) return false;
+  const double S = Tn - 4 + a0 + af + 2 * hi;
+  if (!(S >= 0)) return false;
+  auto both_at_limit = [&](double x, Seven& s) {
+    s.t = {1 - a0, x, 1 - hi, 0, 1 - hi, S - x, 1 - af};
+    s.j = {1, 0, -1, 0, 1, 0, -1};
+    return position_residual(n, s);
+  };
+  return sampled_fit(both_at_limit, 0, S, grid, n, Tn, out);
 }
 
 bool fit_plateau(const Norm& n, double Tn, Seven& out) {
@@ -980,8 +1043,8 @@ std::optional<Error> plan_jerk_limited_into(const StateMove& m, const KinematicL
   }
   if (cands.n == 0) {
     return Error{
-        "scurve: no jerk-limited profile found for this move (a numerical failure; please report the "
-        "request)"};
+        "scurve: no jerk-limited profile found for this move (a numerical failure; please report the request: " +
+        request_text(m, l) + ")"};
   }
   // extremal durations ascending, a profile found by two cases once
   std::array<int, 16> order{};
@@ -1064,7 +1127,8 @@ Result<PhaseProfile> fit_jerk_limited(const StateMove& m, const KinematicLimits&
   }
   if (auto p = find_jerk_limited(m, l, T)) return *p;
   return Error{"duration = " + format_number(T) +
-               ": no jerk-limited profile found for this duration (a numerical failure; please report the request)"};
+               ": no jerk-limited profile found for this duration (a numerical failure; please report the request: " +
+               request_text(m, l) + ")"};
 }
 
 std::optional<PhaseProfile> find_jerk_limited(const StateMove& m, const KinematicLimits& l, double T) {

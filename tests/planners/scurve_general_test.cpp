@@ -439,10 +439,48 @@ TEST(SCurveGeneralProperty, RandomMoves) {
       "%d random moves: %d refused (target beyond the limits), %d braked, %d with a blocked interval; "
       "%d fits, %d not found\n",
       n, refused, braked, with_blocked, fits, fit_failures);
-  // the fitting cases are not proven complete: seed 20261212, 10^6 moves, 115 misses in
-  // 4,717,204 fits (2.4e-5; 10^4 moves: 1 in 47,152); a rate above 2e-4 is a regression
-  EXPECT_LE(fit_failures, 2e-4 * fits + 1);
+  // the fitting cases are not proven complete. Seed 20261212, 10^6 moves: 115 misses in
+  // 4,717,204 fits before the cases with peaks held at the limit, 0 since; seed 1: 0 of
+  // 4,715,753; seed 2: 1 of 4,714,300 (a start beyond vmax, fitted at t_min (1 + 1e-6)).
+  // More than one in 10^6 is a regression
+  EXPECT_LE(fit_failures, fits / 1000000);
   EXPECT_LT(refused, n / 2);
+}
+
+TEST(SCurveGeneralProperty, EveryAllowedDurationFitsOnADenseGrid) {
+  // the fits above are tried at five durations per move; the gaps the via-point S-curve found
+  // were narrow (0.2-1% above t_min). Here each move is fitted at 64 durations spread over
+  // [t_min, 1.25 t_min] and past each blocked interval, every one checked like the others.
+  // Measured at TRAJSIM_TEST_CASES=10^6 (10^5 moves): 6,070,773 fits, 0 not found (seed 5:
+  // 6,060,638, 0); before the cases with peaks held at the limit the Omega's via-point
+  // S-curve hit a gap of 0.6706-0.6885 s in one move
+  std::mt19937_64 rng(testing::test_seed() + 7);
+  const int n = std::max(1, testing::test_cases() / 10);
+  long fits = 0, failures = 0;
+  for (int i = 0; i < n; ++i) {
+    const Problem pb = random_problem(rng);
+    auto plan = plan_jerk_limited(pb.m, pb.l);
+    if (!plan) continue;
+    const DurationSet& d = plan->durations;
+    std::vector<double> from = {d.t_min};
+    for (int b = 0; b < d.blocked_count; ++b) from.push_back(d.blocked[b][1]);
+    for (double t0 : from) {
+      for (int k = 1; k <= 64; ++k) {
+        const double T = t0 * (1 + 0.25 * k * k / (64.0 * 64.0));  // denser near t0
+        if (!d.allows(T)) continue;
+        ++fits;
+        auto f = fit_jerk_limited(pb.m, pb.l, *plan, T);
+        if (!f) {
+          ++failures;
+          std::printf("no fit at %.17g s (t_min %.17g): %s\n", T, d.t_min, describe(pb.m, pb.l).c_str());
+          continue;
+        }
+        ASSERT_TRUE(meets(*f, pb.m, pb.l, T)) << "fitted to " << T << ": " << describe(pb.m, pb.l);
+      }
+    }
+  }
+  std::printf("%d moves, %ld fits on the dense grid, %ld not found\n", n, fits, failures);
+  EXPECT_EQ(failures, 0);
 }
 
 }  // namespace

@@ -29,8 +29,9 @@
 // the velocity w that makes T (the two velocity changes time-optimal); jerk s, -s, s with
 // plateaus of zero jerk below the limits (one plateau, two equal ones, or one at the limit
 // and the other free); jerk s, -s, s, -s without plateaus (between an extremal profile of
-// one direction and one of the other); a start or end plateau below a0 or af. Each has one
-// unknown, a root of a quadratic or of an equation sampled and bisected on a bracket.
+// one direction and one of the other), or with its first or last peak held at the limit; a
+// start or end plateau below a0 or af. Each has one unknown, a root of a quadratic or of an
+// equation sampled and bisected on a bracket.
 // Coverage, measured (not proven): 165,243 fits of 20,000 random moves at allowed durations
 // found 165,233 profiles; the 10 others are reported as an error naming the duration.
 //
