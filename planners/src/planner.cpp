@@ -29,6 +29,7 @@ const char* name(PathFamily f) {
     case PathFamily::cubic_spline: return "cubic_spline";
     case PathFamily::lspb: return "lspb";
     case PathFamily::bspline5: return "bspline5";
+    case PathFamily::scurve: return "scurve";
   }
   return "?";
 }

@@ -8,6 +8,9 @@ namespace {
 
 std::string point_name(size_t k) { return "via point " + std::to_string(k); }
 
+// plan_scurve_via: via velocities and accelerations up to this fraction of the limit are zero
+constexpr double kQuietFraction = 1e-9;
+
 // velocities at the knots of a clamped cubic spline: the tridiagonal system
 //   h_k v_{k-1} + 2 (h_{k-1} + h_k) v_k + h_{k-1} v_{k+1}
 //     = 3 [h_{k-1} (q_{k+1} - q_k) / h_k + h_k (q_k - q_{k-1}) / h_{k-1}]
@@ -171,6 +174,80 @@ Result<JointTrajectory> plan_lspb(const ViaPoints& via, std::vector<double> blen
     axes.emplace_back(std::move(segs), AfterEnd::rest);  // LSPB ends at rest
   }
   return JointTrajectory(std::move(axes));
+}
+
+ViaStates via_states(const JointTrajectory& traj, const std::vector<double>& times) {
+  ViaStates out;
+  std::vector<State> at;
+  for (double t : times) {
+    traj.at(t, at);
+    auto &q = out.q.emplace_back(), &v = out.v.emplace_back(), &a = out.a.emplace_back();
+    // a zero evaluated by rounding (e.g. 3e-16 rad/s at a spline's resting end) is written as
+    // 0: requests take 0 or magnitudes from 1e-15 on (request.hpp)
+    auto flushed = [](double x) { return std::abs(x) < 1e-15 ? 0.0 : x; };
+    for (const State& s : at) {
+      q.push_back(flushed(s.q));
+      v.push_back(flushed(s.v));
+      a.push_back(flushed(s.a));
+    }
+  }
+  return out;
+}
+
+Result<JointTrajectory> plan_scurve_via(const ViaStates& via, const std::vector<Limits>& limits,
+                                        std::vector<double>* times) {
+  const size_t n = via.q.size();
+  if (n < 2) return Error{"via points: " + std::to_string(n) + " given, at least 2 needed"};
+  if (n > kMaxViaPoints) {
+    return Error{"via points: " + std::to_string(n) + " given, a plan takes at most " + std::to_string(kMaxViaPoints)};
+  }
+  const size_t joints = limits.size();
+  if (via.v.size() != n || via.a.size() != n) return Error{"via states: one velocity and acceleration row per point"};
+  for (size_t k = 0; k < n; ++k) {
+    if (via.q[k].size() != joints || via.v[k].size() != joints || via.a[k].size() != joints) {
+      return Error{point_name(k) + ": " + std::to_string(via.q[k].size()) + " joints, the limits have " +
+                   std::to_string(joints)};
+    }
+  }
+  std::vector<std::vector<Segment>> axes(joints);
+  std::vector<AxisRequest> requests(joints);
+  double start = 0;
+  std::vector<double> at = {0.0};
+  for (size_t k = 0; k + 1 < n; ++k) {
+    for (size_t i = 0; i < joints; ++i) {
+      AxisRequest& r = requests[i];
+      // a velocity or acceleration within 1e-9 of its limit's scale is the rounding noise of a
+      // joint at rest (the Omega's wrists carry 1e-11 rad/s from the optimizer) and is taken as 0:
+      // such states are below what the fits resolve (scurve_general.hpp)
+      auto quiet = [](double x, const std::optional<double>& limit) {
+        return limit && std::abs(x) <= kQuietFraction * *limit ? 0.0 : x;
+      };
+      r.q0 = via.q[k][i];
+      r.v0 = quiet(via.v[k][i], limits[i].vmax);
+      r.a0 = quiet(via.a[k][i], limits[i].amax);
+      r.qf = via.q[k + 1][i];
+      r.vf = quiet(via.v[k + 1][i], limits[i].vmax);
+      r.af = quiet(via.a[k + 1][i], limits[i].amax);
+      r.limits = limits[i];
+    }
+    auto segment = plan_synchronized(Family::scurve, requests);
+    if (!segment) {
+      return Error{"segment " + std::to_string(k) + " (" + point_name(k) + " to " + std::to_string(k + 1) +
+                   "): " + segment.error().message};
+    }
+    for (size_t i = 0; i < joints; ++i) {
+      for (Segment seg : segment->axis(i).segments()) {
+        seg.start += start;
+        axes[i].push_back(seg);
+      }
+    }
+    start += segment->duration();
+    at.push_back(start);
+  }
+  std::vector<Profile> profiles;
+  for (auto& segs : axes) profiles.emplace_back(std::move(segs));
+  if (times != nullptr) *times = std::move(at);
+  return JointTrajectory(std::move(profiles));
 }
 
 }  // namespace trajsim::planners

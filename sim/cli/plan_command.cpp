@@ -140,7 +140,13 @@ Result<JointTrajectory> plan_via(planners::PathFamily family, const PlanOptions&
   }
   via.points.push_back(*qf);
   // bounded work: the optimizer's count is the smaller one
-  const bool optimized = family == PathFamily::bspline5 && o.times.empty();
+  // the S-curve through via points takes its via states from the bspline5 optimum
+  if (family == PathFamily::scurve && !o.times.empty()) {
+    return Error{
+        "--times: not for scurve through via points (its segments are time-optimal between the via "
+        "states of the bspline5 optimum under --vmax --amax --jmax)"};
+  }
+  const bool optimized = (family == PathFamily::bspline5 || family == PathFamily::scurve) && o.times.empty();
   const std::size_t most = optimized ? planners::kMaxOptimizedViaPoints : planners::kMaxViaPoints;
   if (via.points.size() > most) {
     return Error{"--via: " + std::to_string(via.points.size() - 2) + " points (" + std::to_string(via.points.size()) +
@@ -161,9 +167,20 @@ Result<JointTrajectory> plan_via(planners::PathFamily family, const PlanOptions&
       if (!v) return v.error();
       for (size_t i = 0; i < n; ++i) (k == 0 ? limits[i].vmax : k == 1 ? limits[i].amax : limits[i].jmax) = (*v)[i];
     }
+    if (family == PathFamily::scurve) {
+      for (size_t i = 0; i < n; ++i) {
+        if (!limits[i].vmax || !limits[i].amax || !limits[i].jmax) {
+          return Error{"--vmax, --amax and --jmax: required for scurve through via points (joint " + std::to_string(i) +
+                       " lacks one)"};
+        }
+      }
+    }
     auto opt = planners::optimize_bspline5(via.points, limits, {o.weight_time, o.weight_jerk});
     if (!opt) return opt.error();
     via.times = opt->times;
+    if (family == PathFamily::scurve) {
+      return planners::plan_scurve_via(planners::via_states(opt->trajectory, opt->times), limits);
+    }
     return planners::plan_bspline5(via);
   }
   if (o.times.empty()) return Error{"--times: required for " + o.profile + " (one time per point, from 0)"};
@@ -186,6 +203,7 @@ Result<JointTrajectory> plan_via(planners::PathFamily family, const PlanOptions&
       return planners::plan_cubic_spline(via, v0, vf);
     }
     case PathFamily::bspline5: return planners::plan_bspline5(via);
+    case PathFamily::scurve: break;  // refused above with --times
     case PathFamily::lspb: {
       if (o.blend.empty()) return Error{"--blend: required for lspb (one blend time, or one per point) [s]"};
       auto blends = parse_list("--blend", o.blend);
@@ -279,13 +297,23 @@ std::optional<Error> write_samples(const JointTrajectory& traj, const std::strin
 int run_plan(const PlanOptions& o) {
   const std::string cmd = "plan";
   Result<JointTrajectory> traj = Error{""};
-  if (auto family = planners::family_from_name(o.profile)) {
-    traj = plan_point_to_point(*family, o);
-  } else if (auto path_family = planners::path_family_from_name(o.profile)) {
+  // `scurve` is both: with --via it is the via-point family
+  const auto family = planners::family_from_name(o.profile);
+  const auto path_family = planners::path_family_from_name(o.profile);
+  if (path_family && (!family || !o.via.empty())) {
     traj = plan_via(*path_family, o);
+  } else if (family) {
+    traj = plan_point_to_point(*family, o);
   } else {
-    return fail(cmd, Error{"--profile = '" + o.profile + "': unknown (" + planners::family_names() + " " +
-                           planners::path_family_names() + ")"});
+    // every name once (scurve is in both registries)
+    std::string names = planners::family_names();
+    for (auto f : planners::kPathFamilies) {
+      if (!planners::family_from_name(planners::name(f))) {
+        names += ' ';
+        names += planners::name(f);
+      }
+    }
+    return fail(cmd, Error{"--profile = '" + o.profile + "': unknown (" + names + ")"});
   }
   if (!traj) return fail(cmd, traj.error());
   // the label: the profile and its shapers (trapezoidal+zvd), which also drops the
@@ -352,6 +380,8 @@ std::function<int()> add_plan_command(CLI::App& app) {
       "Via points (cubic_spline, lspb): --via 'q,q;q,q' holds the interior points (';' between\n"
       "points), --times one time per point from 0, --blend the LSPB blend time(s). bspline5\n"
       "without --times chooses them: min W_T T + W_J sum int jerk^2 under --vmax/--amax/--jmax.\n"
+      "scurve with --via: jerk-limited segments through the via points, each time-optimal between\n"
+      "the via states (q, v, a) of that bspline5 optimum (no --times; --vmax --amax --jmax needed).\n"
       "--shaper zvd:9.8:0.04 convolves the move with an input shaper for a 9.8 Hz mode of damping\n"
       "ratio 0.04 (the move ends later by the shaper's length); the impulses are printed first.\n"
       "A shaped polynomial has many segments: its one-segment coefficients are not printed.\n"
@@ -369,7 +399,7 @@ std::function<int()> add_plan_command(CLI::App& app) {
   plan->add_option("--vmax", o->vmax, "velocity limit(s)");
   plan->add_option("--amax", o->amax, "acceleration limit(s)");
   plan->add_option("--jmax", o->jmax, "jerk limit(s)");
-  plan->add_option("--via", o->via, "interior via points for cubic_spline / lspb: 'q,q;q,q'");
+  plan->add_option("--via", o->via, "interior via points for cubic_spline / lspb / bspline5 / scurve: 'q,q;q,q'");
   plan->add_option("--times", o->times, "via-point times [s], from 0, one per point including the ends");
   plan->add_option("--blend", o->blend, "LSPB blend time(s) [s]: one, or one per point");
   plan->add_option("--weight-time", o->weight_time, "bspline5 optimizer: W_T [1/s] (default 1)");

@@ -55,13 +55,16 @@ TEST(CompareCommandTest, OmegaCompareWritesTheTablesAndThePareto) {
   auto r = run_command(bin() + " compare " + source_dir() + "/scenarios/omega_ur5.yaml --pareto 0,0.001 --out " + out);
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(read(out + "/comparison.json"));
-  ASSERT_EQ(j["runs"].size(), 3u);
-  const char* profiles[] = {"cubic_spline", "lspb", "bspline5"};
-  for (size_t i = 0; i < 3; ++i) {
+  ASSERT_EQ(j["runs"].size(), 4u);
+  const char* profiles[] = {"cubic_spline", "lspb", "bspline5", "scurve"};
+  for (size_t i = 0; i < 4; ++i) {
     EXPECT_EQ(j["runs"][i]["profile"], profiles[i]);
-    // equal execution time
-    EXPECT_DOUBLE_EQ(j["runs"][i]["move_time"].get<double>(), j["runs"][2]["move_time"].get<double>());
+    // equal execution time, but for the S-curve: time-optimal between the optimum's via states
+    if (i < 3) {
+      EXPECT_DOUBLE_EQ(j["runs"][i]["move_time"].get<double>(), j["runs"][2]["move_time"].get<double>());
+    }
   }
+  EXPECT_LT(j["runs"][3]["move_time"].get<double>(), j["runs"][2]["move_time"].get<double>());
   const std::string csv = read(out + "/comparison.csv");
   EXPECT_NE(csv.substr(0, csv.find('\n'))
                 .find(",energy,max_jerk,jerk_integral,measured_max_jerk,measured_jerk_integral,path_max_deviation,"

@@ -1,4 +1,5 @@
-// Via-point trajectories: cubic spline against an independent dense solve, LSPB against its closed form.
+// Via-point trajectories: cubic spline against an independent dense solve, LSPB against its closed form,
+// the S-curve through via states against the trajectory the states came from.
 #include "trajsim/planners/via_points.hpp"
 
 #include <gtest/gtest.h>
@@ -8,6 +9,7 @@
 #include <random>
 
 #include "support/profile_checks.hpp"
+#include "trajsim/planners/bspline5.hpp"
 #include "support/test_env.hpp"
 
 namespace trajsim::planners {
@@ -137,6 +139,97 @@ TEST(ViaPointsProperty, LspbOnRandomPathsEndsAtRestOnTarget) {
       }
     }
   }
+}
+
+TEST(ViaPointsProperty, ScurveThroughViaStatesIsNeverSlowerThanTheirSource) {
+  // random via points at random times; a quintic B-spline through them (C4, its exact peaks
+  // are its limits, raised by 1e-6 so that no via state sits on a limit); the S-curve through
+  // its via states must pass each with that state, within the same limits, and take at most
+  // the spline's interval per segment: the spline's piece is one motion between those states
+  // within those limits, and the synchronized S-curve is the earliest one every joint allows
+  std::mt19937_64 rng(testing::test_seed());
+  std::uniform_real_distribution<double> u(0, 1);
+  const int cases = std::max(1, testing::test_cases() / 20);
+  double shortest_ratio = 1;
+  for (int n = 0; n < cases; ++n) {
+    const int points = 2 + static_cast<int>(u(rng) * 7), joints = 1 + n % 4;
+    ViaPoints via;
+    double now = 0;
+    for (int k = 0; k < points; ++k) {
+      via.times.push_back(now);
+      now += 0.2 + 1.5 * u(rng);
+      std::vector<double> q;
+      for (int i = 0; i < joints; ++i) q.push_back(4 * u(rng) - 2);
+      via.points.push_back(q);
+    }
+    auto source = plan_bspline5(via);
+    ASSERT_TRUE(source) << source.error().message;
+    std::vector<Limits> limits(joints);
+    for (int i = 0; i < joints; ++i) {
+      const Peaks pk = source->axis(i).peaks();
+      limits[i] = Limits{pk.velocity * (1 + 1e-6), pk.acceleration * (1 + 1e-6), pk.jerk * (1 + 1e-6)};
+    }
+    const ViaStates states = via_states(*source, via.times);
+    std::vector<double> times;
+    auto traj = plan_scurve_via(states, limits, &times);
+    ASSERT_TRUE(traj) << "case " << n << ": " << traj.error().message;
+    ASSERT_EQ(times.size(), static_cast<size_t>(points));
+    shortest_ratio = std::min(shortest_ratio, traj->duration() / source->duration());
+    for (int k = 0; k + 1 < points; ++k) {
+      ASSERT_LE(times[k + 1] - times[k], (via.times[k + 1] - via.times[k]) * (1 + 1e-9)) << "case " << n;
+    }
+    for (int i = 0; i < joints; ++i) {
+      const Profile& p = traj->axis(i);
+      const Limits& l = limits[i];
+      const double vs = *l.vmax, as = *l.amax;
+      for (int k = 0; k < points; ++k) {
+        const State at = p.at(times[k]);
+        ASSERT_NEAR(at.q, states.q[k][i], 1e-9 * (1 + std::abs(states.q[k][i]))) << "case " << n << " point " << k;
+        ASSERT_NEAR(at.v, states.v[k][i], 1e-9 * vs) << "case " << n << " point " << k;
+        ASSERT_NEAR(at.a, states.a[k][i], 1e-9 * as) << "case " << n << " point " << k;
+      }
+      const Peaks pk = p.peaks();
+      ASSERT_LE(pk.velocity, vs * (1 + 1e-9));
+      ASSERT_LE(pk.acceleration, as * (1 + 1e-9));
+      ASSERT_LE(pk.jerk, *l.jmax * (1 + 1e-9));
+      ASSERT_EQ(testing::continuity_violation(p, 1e-9, 4, vs, as), "") << "case " << n;
+    }
+  }
+  // the S-curve is shorter, not merely no longer (measured: down to ~0.5 of the spline)
+  EXPECT_LT(shortest_ratio, 0.9);
+}
+
+TEST(ViaPointsTest, ScurveThroughTwoStatesIsTheSynchronizedPlan) {
+  // two via points: exactly plan_synchronized between them
+  ViaStates via{{{0, 1}, {1, -0.5}}, {{0.2, 0}, {0.5, 0}}, {{0, 0}, {0, 0}}};
+  const std::vector<Limits> l(2, Limits{1.0, 2.0, 10.0});
+  auto t = plan_scurve_via(via, l);
+  ASSERT_TRUE(t) << t.error().message;
+  std::vector<AxisRequest> r(2);
+  for (int i = 0; i < 2; ++i) {
+    r[i].q0 = via.q[0][i];
+    r[i].qf = via.q[1][i];
+    r[i].v0 = via.v[0][i];
+    r[i].vf = via.v[1][i];
+    r[i].limits = l[i];
+  }
+  auto direct = plan_synchronized(Family::scurve, r);
+  ASSERT_TRUE(direct);
+  EXPECT_EQ(t->duration(), direct->duration());
+  // a velocity of 1e-10 of vmax is a joint at rest, rounded: taken as 0
+  via.v[1][1] = 1e-10;
+  auto quiet = plan_scurve_via(via, l);
+  ASSERT_TRUE(quiet);
+  EXPECT_EQ(quiet->axis(1).end_state().v, 0);
+  // errors
+  EXPECT_EQ(plan_scurve_via(ViaStates{{{0}}, {{0}}, {{0}}}, std::vector<Limits>(1, l[0])).error().message,
+            "via points: 1 given, at least 2 needed");
+  EXPECT_EQ(plan_scurve_via(via, std::vector<Limits>(3, l[0])).error().message,
+            "via point 0: 2 joints, the limits have 3");
+  via.v[1][0] = 1.5;  // beyond vmax
+  auto beyond = plan_scurve_via(via, l);
+  ASSERT_FALSE(beyond);
+  EXPECT_EQ(beyond.error().message.rfind("segment 0 (via point 0 to 1): axis 0: ", 0), 0u) << beyond.error().message;
 }
 
 TEST(ViaPointsTest, ErrorsNameTheViaPoint) {

@@ -413,13 +413,22 @@ Result<PathPlan> plan_path(const Scenario& s, const Robot& robot, const std::str
   }
   const planners::ViaPoints via{optimum->times, joints};
 
-  // the profile through the via points at those times
+  // the profile through the via points at those times (scurve: at its own)
   std::optional<planners::JointTrajectory> traj;
+  std::vector<double> via_times = optimum->times;
   switch (*family) {
     case planners::PathFamily::bspline5: traj = optimum->trajectory; break;
     case planners::PathFamily::cubic_spline: {
       auto t = planners::plan_cubic_spline(via);
       if (!t) return Error{where(s, "profile") + ": profile (cubic_spline): " + t.error().message};
+      traj = std::move(t).value();
+      break;
+    }
+    case planners::PathFamily::scurve: {
+      // the via states (q, v, a) of the bspline5 optimum, the time-optimal S-curve between them
+      auto t = planners::plan_scurve_via(planners::via_states(optimum->trajectory, optimum->times),
+                                         scenario_limits(s, robot), &via_times);
+      if (!t) return Error{where(s, "profile") + ": profile (scurve through the via points): " + t.error().message};
       traj = std::move(t).value();
       break;
     }
@@ -443,7 +452,7 @@ Result<PathPlan> plan_path(const Scenario& s, const Robot& robot, const std::str
 
   // the report: this profile's own peaks and jerk, the optimizer's figures
   PlannerSummary r;
-  r.times = optimum->times;
+  r.times = via_times;
   r.execution_time = traj->duration();
   r.jerk_integral = jerk_squared_integral(*traj);
   for (const auto& axis : traj->axes()) {

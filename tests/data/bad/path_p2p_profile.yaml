@@ -1,4 +1,4 @@
-# expect: profile.type: 'scurve' is not a via-point profile (a path scenario takes cubic_spline, lspb, bspline5)
+# expect: profile.type: 'trapezoidal' is not a via-point profile (a path scenario takes cubic_spline, lspb, bspline5, scurve)
 robot: ../../../models/ur5/ur5.urdf
 path:
   orientation: [2.221441469, 2.221441469, 0.0]
@@ -6,5 +6,5 @@ path:
   points:
     - [-0.45, -0.11, 0.30]
     - [-0.40, -0.11, 0.30]
-profile: {type: scurve, vmax: 1.0, amax: 4.0, jmax: 30.0}
+profile: {type: trapezoidal, vmax: 1.0, amax: 4.0, jmax: 30.0}
 controller: {type: computed_torque, kp: 400, kd: 40}

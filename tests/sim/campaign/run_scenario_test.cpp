@@ -320,6 +320,25 @@ TEST(RunScenarioTest, OmegaProfilesShareTheOptimumsTimes) {
   // LSPB's jerk is zero between its acceleration steps; the others' is not
   EXPECT_EQ(*std::max_element(l.report.peak_jerk.begin(), l.report.peak_jerk.end()), 0.0);
   EXPECT_GT(*std::max_element(c.report.peak_jerk.begin(), c.report.peak_jerk.end()), 1.0);
+  // the S-curve through the optimum's via states: every via point passed at its own times,
+  // no longer than the optimum (each segment is time-optimal between the states the optimum
+  // joins within the same limits), every joint within vmax, amax, jmax
+  const PathPlan sc = plan_path(s, robot, "scurve").value();
+  ASSERT_EQ(sc.report.times.size(), b.report.times.size());
+  for (double miss : via_point_misses(s, sc.trajectory, sc.report.times)) EXPECT_LT(miss, 1e-9);
+  EXPECT_LE(sc.trajectory.duration(), b.trajectory.duration() * (1 + 1e-12));
+  RecordProperty("scurve_via_s", std::to_string(sc.trajectory.duration()));
+  for (size_t k = 1; k < sc.report.times.size(); ++k) {
+    EXPECT_LE(sc.report.times[k] - sc.report.times[k - 1],
+              (b.report.times[k] - b.report.times[k - 1]) * (1 + 1e-9) + 1e-12)
+        << "segment " << k - 1;
+  }
+  const auto limits = scenario_limits(s, robot);
+  for (size_t i = 0; i < limits.size(); ++i) {
+    EXPECT_LE(sc.report.peak_velocity[i], *limits[i].vmax * (1 + 1e-9)) << "joint " << i;
+    EXPECT_LE(sc.report.peak_acceleration[i], *limits[i].amax * (1 + 1e-9)) << "joint " << i;
+    EXPECT_LE(sc.report.peak_jerk[i], *limits[i].jmax * (1 + 1e-9)) << "joint " << i;
+  }
   // a point-to-point profile on a path scenario, and the reverse, are errors naming the key
   auto p2p = run_scenario(s, "quintic", temp_dir("omega_p2p"));
   ASSERT_FALSE(p2p);

@@ -40,4 +40,27 @@ Result<JointTrajectory> plan_cubic_spline(const ViaPoints& via, std::vector<doub
 /// A single blend value applies to every point.
 Result<JointTrajectory> plan_lspb(const ViaPoints& via, std::vector<double> blends);
 
+/// The state of every joint at each via point: q[k][i], v[k][i], a[k][i] at via point k.
+struct ViaStates {
+  std::vector<std::vector<double>> q, v, a;
+};
+
+/// The states of `traj` at `times` (e.g. a bspline5 optimum at its via times); magnitudes
+/// below 1e-15 (a zero, rounded) are written as 0.
+ViaStates via_states(const JointTrajectory& traj, const std::vector<double>& times);
+
+/// Jerk-limited segments through via states: between via points k and k + 1, the
+/// time-optimal synchronized S-curve from (q, v, a)[k] to (q, v, a)[k + 1] (plan_synchronized,
+/// Family::scurve: each joint within its vmax, amax, jmax, all arriving together at the
+/// earliest duration every joint can take). The path passes every via point exactly, with the
+/// given velocity and acceleration; between them it is what the time-optimal segments make
+/// of it. What MoveIt's Ruckig smoothing does with a time-parameterized trajectory's waypoints.
+/// Each segment takes no longer than any motion between the same states within the same
+/// limits (e.g. the trajectory the states came from). A via velocity or acceleration within
+/// 1e-9 of its limit is taken as 0 (a joint at rest, rounded). Errors name the segment and the
+/// joint.
+/// With `times` set, it receives the time of each via point on the result [s].
+Result<JointTrajectory> plan_scurve_via(const ViaStates& via, const std::vector<Limits>& limits,
+                                        std::vector<double>* times = nullptr);
+
 }  // namespace trajsim::planners

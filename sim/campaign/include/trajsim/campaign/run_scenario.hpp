@@ -42,7 +42,9 @@ inline constexpr double kLspbBlendFraction = 0.5;
 /// Timing policy: bspline5 takes its intervals from the time/jerk optimizer
 /// (weights profile.weight_time / weight_jerk, limits scenario_limits);
 /// cubic_spline and lspb pass the via points at the same times, so all three
-/// run for the same execution time. Errors name the key.
+/// run for the same execution time; scurve passes them with the optimum's velocities and
+/// accelerations there, time-optimally between them (planners::plan_scurve_via: never longer,
+/// at its own via times, which the report gives). Errors name the key.
 /// `profile` may carry a shaper (parse_profile_name); the report is of the shaped reference.
 Result<PathPlan> plan_path(const Scenario& s, const Robot& robot, const std::string& profile,
                            const ClosedLoopSummary* modes = nullptr);
