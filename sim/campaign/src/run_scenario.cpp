@@ -669,7 +669,10 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
   attrs.timestep = s.timestep;
   attrs.mujoco_version = mj_versionString();
   attrs.trajsim_version = kTrajsimVersion;
-  auto recorder = H5Recorder::create((fs::path(out_dir) / "run.h5").string(), attrs, robot->dof(), robot->dof());
+  H5RecorderOptions h5_options;
+  h5_options.deflate_level = options.h5_deflate_level;
+  auto recorder = H5Recorder::create((fs::path(out_dir) / "run.h5").string(), attrs, robot->dof(), robot->dof(),
+                                     h5_options);
   if (!recorder) return recorder.error();
 
   // the run

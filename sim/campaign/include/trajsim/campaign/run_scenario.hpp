@@ -120,6 +120,9 @@ struct RunOptions {
   /// record.inputs_sha256 (a sweep: its plan's digest for this run, sweep_run_inputs_sha256).
   /// Empty: run_inputs_sha256 of the scenario, the profile and the robot.
   std::string inputs_sha256;
+  /// run.h5's compression (H5RecorderOptions::deflate_level): shuffle + deflate at level 1 by
+  /// default (bench/README.md: the size and write time measured against 0, uncompressed).
+  int h5_deflate_level = 1;
 };
 
 /// Runs the scenario with `profile` (empty: the scenario's own) and writes

@@ -62,9 +62,10 @@ inline constexpr std::size_t kH5ChunkRows = 1024;
 
 /// How run.h5 is stored; never what it contains.
 struct H5RecorderOptions {
-  /// 0: no compression (default). 1..9: shuffle + deflate at this level, if
-  /// the HDF5 library can write deflate (otherwise uncompressed). Level 1
-  /// stores simulated float64 series in ~75% of the bytes but writes ~7x slower.
+  /// 0: no compression (default here; run_scenario writes level 1). 1..9: shuffle +
+  /// deflate at this level, if the HDF5 library can write deflate (otherwise uncompressed).
+  /// Level 1 stores a run's file in 1/1.5 (the Omega) to 1/40 (a 60 s hold) of the bytes
+  /// for 0-5% more CPU over the whole run (bench/README.md, "run.h5 compression").
   int deflate_level = 0;
 };
 
