@@ -521,6 +521,14 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
   // everything that can be wrong with the input, before anything is written
   auto robot = options.robot != nullptr ? Result<Robot>(*options.robot) : Robot::load(s.robot);
   if (!robot) return Error{where(s, "robot") + ": robot: " + robot.error().message};
+  // contacts: off where nothing can touch (the same run, without mj_collision's work)
+  {
+    const bool on = s.contacts == ContactMode::on ||
+                    (s.contacts == ContactMode::automatic && robot->geoms_can_collide());
+    auto set = robot->with_contacts(on);
+    if (!set) return Error{where(s, "contacts") + ": contacts: " + set.error().message};
+    robot = std::move(set).value();
+  }
   std::vector<double> lower(robot->dof()), upper(robot->dof());
   for (int i = 0; i < robot->dof(); ++i) {
     lower[i] = robot->joints()[i].lower;

@@ -329,4 +329,32 @@ Result<Robot> Robot::with_passive_parameters(const std::vector<double>& stiffnes
   return out;
 }
 
+bool Robot::geoms_can_collide() const {
+  const mjModel* m = model();
+  if (m->npair > 0) return true;
+  for (int a = 0; a < m->ngeom; ++a) {
+    for (int b = a + 1; b < m->ngeom; ++b) {
+      if (m->geom_bodyid[a] == m->geom_bodyid[b]) continue;
+      if ((m->geom_contype[a] & m->geom_conaffinity[b]) || (m->geom_contype[b] & m->geom_conaffinity[a])) return true;
+    }
+  }
+  return false;
+}
+
+bool Robot::contacts_enabled() const { return (model()->opt.disableflags & mjDSBL_CONTACT) == 0; }
+
+Result<Robot> Robot::with_contacts(bool enabled) const {
+  if (contacts_enabled() == enabled) return *this;
+  mjModel* m = mj_copyModel(nullptr, model());
+  if (m == nullptr) return Error{name_ + ": cannot copy the model to set its contacts"};
+  if (enabled) {
+    m->opt.disableflags &= ~mjDSBL_CONTACT;
+  } else {
+    m->opt.disableflags |= mjDSBL_CONTACT;
+  }
+  Robot out = *this;
+  out.model_ = std::shared_ptr<const mjModel>(m, [](const mjModel* p) { mj_deleteModel(const_cast<mjModel*>(p)); });
+  return out;
+}
+
 }  // namespace trajsim::sim

@@ -572,9 +572,10 @@ namespace {
 
 Result<Scenario> read_scenario(const YamlReader& r, const YAML::Node& root, const std::string& text,
                                const std::string& source, const std::string& base_dir) {
-  if (auto e = r.known_keys(root, "",
-                            {"name", "robot", "start", "goal", "path", "profile", "controller", "payload", "compliance",
-                             "disturbances", "render", "timestep", "control_period", "hold", "band", "checks"})) {
+  if (auto e = r.known_keys(
+          root, "",
+          {"name", "robot", "start", "goal", "path", "profile", "controller", "payload", "compliance", "disturbances",
+           "render", "timestep", "control_period", "hold", "band", "contacts", "checks"})) {
     return *e;
   }
   Scenario s;
@@ -660,6 +661,19 @@ Result<Scenario> read_scenario(const YamlReader& r, const YAML::Node& root, cons
        {std::pair{"timestep", &s.timestep}, {"control_period", &s.control_period}, {"band", &s.band}}) {
     if (present(root[key])) {
       if (auto e = r.positive(root[key], key, *dst)) return *e;
+    }
+  }
+  if (present(root["contacts"])) {
+    const YAML::Node c = root["contacts"];
+    const std::string v = c.IsScalar() ? c.Scalar() : "";
+    if (v == "auto") {
+      s.contacts = ContactMode::automatic;
+    } else if (v == "on") {
+      s.contacts = ContactMode::on;
+    } else if (v == "off") {
+      s.contacts = ContactMode::off;
+    } else {
+      return r.error(c, "contacts", "'" + v + "' is not auto, on or off");
     }
   }
   if (present(root["hold"])) {

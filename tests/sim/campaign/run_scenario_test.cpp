@@ -108,6 +108,29 @@ TEST(RunScenarioTest, CompressedRunsHoldTheSameData) {
   EXPECT_LT(fs::file_size(packed + "/run.h5") * 3, fs::file_size(plain + "/run.h5") * 2);
 }
 
+TEST(RunScenarioTest, ContactsOffWhereNothingCanTouchIsTheSameRun) {
+  // scara_p2p: no geom pair can touch, so `auto` turns mj_collision off; `on` runs it (and
+  // finds nothing). Every recorded value is the same (measured: the runner's instructions
+  // 237.9 M -> 155.9 M)
+  Scenario s = load_scenario(source_dir() + "/scenarios/scara_p2p.yaml").value();
+  s.hold = 0.2;
+  const std::string a = temp_dir("contacts_auto"), b = temp_dir("contacts_on");
+  auto ra = run_scenario(s, "scurve", a);
+  ASSERT_TRUE(ra) << ra.error().message;
+  s.contacts = ContactMode::on;
+  auto rb = run_scenario(s, "scurve", b);
+  ASSERT_TRUE(rb) << rb.error().message;
+  const auto da = read_run_h5(a + "/run.h5").value(), db = read_run_h5(b + "/run.h5").value();
+  for (auto table :
+       {&RunData::q_ref, &RunData::q, &RunData::qd, &RunData::torque, &RunData::tool, &RunData::tool_acc}) {
+    EXPECT_EQ((da.*table).values, (db.*table).values);
+  }
+  Summary sa = ra->summary, sb = rb->summary;
+  sa.record.reset();
+  sb.record.reset();
+  EXPECT_EQ(sa, sb);
+}
+
 TEST(RunScenarioTest, ZeroNoiseIsNoNoise) {
   // a disturbances block whose noise is all zero leaves the run bit for bit as without it
   const std::string a = temp_dir("noise_none"), b = temp_dir("noise_zero");

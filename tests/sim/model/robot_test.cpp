@@ -313,6 +313,42 @@ std::string one_joint_mjcf(const std::string& actuator, const std::string& site 
 
 constexpr const char* kGoodMotor = "<motor name=\"j\" joint=\"j\" gear=\"1\" ctrllimited=\"true\" ctrlrange=\"-2 2\"/>";
 
+TEST(ContactsTest, WhatCanTouchAndTheSwitch) {
+  // the shipped robots: nothing can touch (URDF import: contype 1, conaffinity 0 on
+  // collision geoms, 0/0 on visuals; the SCARA's geoms are contype 0)
+  for (const char* m : {"ur5/ur5.urdf", "ur5/ur5_flex.urdf", "scara/scara.xml", "scara/scara_flex.xml",
+                        "scara/scara_flexarm.xml", "validation/oscillator.xml"}) {
+    const Robot r = load_or_fail(model_path(m));
+    EXPECT_FALSE(r.geoms_can_collide()) << m;
+    EXPECT_TRUE(r.contacts_enabled()) << m;  // MuJoCo's default until a run sets it
+  }
+  // a geom on the link that a floor can meet (floor conaffinity 1, link contype 1): a pair
+  const std::string floor = "<geom name=\"floor\" type=\"plane\" size=\"1 1 0.1\" contype=\"0\" conaffinity=\"1\"/>";
+  auto with_floor = [&](const std::string& link_geom) {
+    std::string xml = one_joint_mjcf(kGoodMotor, "<site name=\"tool\"/>" + link_geom);
+    xml.insert(xml.find("<worldbody>") + 11, floor);
+    return Robot::from_mjcf_string(xml, "floor.xml");
+  };
+  auto touching = with_floor("<geom type=\"sphere\" size=\"0.1\" contype=\"1\" conaffinity=\"0\"/>");
+  ASSERT_TRUE(touching) << touching.error().message;
+  EXPECT_TRUE(touching->geoms_can_collide());
+  // masks that never meet: no pair
+  auto apart = with_floor("<geom type=\"sphere\" size=\"0.1\" contype=\"2\" conaffinity=\"2\"/>");
+  ASSERT_TRUE(apart) << apart.error().message;
+  EXPECT_FALSE(apart->geoms_can_collide());
+  // the switch: a copy with mjDSBL_CONTACT set, the original untouched; back on again
+  auto off = touching->with_contacts(false);
+  ASSERT_TRUE(off);
+  EXPECT_FALSE(off->contacts_enabled());
+  EXPECT_NE(off->model()->opt.disableflags & mjDSBL_CONTACT, 0);
+  EXPECT_TRUE(touching->contacts_enabled());
+  EXPECT_NE(off->model(), touching->model());
+  auto on = off->with_contacts(true);
+  ASSERT_TRUE(on);
+  EXPECT_TRUE(on->contacts_enabled());
+  EXPECT_EQ(touching->with_contacts(true)->model(), touching->model());  // no copy when already so
+}
+
 TEST(PassiveJointsTest, FlexibleModelsListTheirSpringsAndRigidOnesNone) {
   EXPECT_TRUE(load_or_fail(model_path("scara/scara.xml")).passive_joints().empty());
   const Robot flex = load_or_fail(model_path("scara/scara_flex.xml"));

@@ -161,7 +161,7 @@ TEST(ScenarioTest, ErrorsNameFileLineAndKeyPath) {
   const std::string base = kMinimal;
   EXPECT_EQ(error_of(base + "vmaxx: 3\n"),
             "s.yaml:6: vmaxx: unknown key (known here: name, robot, start, goal, path, profile, controller, payload, "
-            "compliance, disturbances, render, timestep, control_period, hold, band, checks)");
+            "compliance, disturbances, render, timestep, control_period, hold, band, contacts, checks)");
   EXPECT_EQ(
       error_of("robot: a.xml\nstart: [0]\ngoal: [1]\nprofile: {type: quintic, vmaxx: 1}\ncontroller: {kp: 1, kd: 1}\n"),
       "s.yaml:4: profile.vmaxx: unknown key (known here: type, duration, vmax, amax, jmax, weight_time, "
@@ -286,6 +286,17 @@ TEST(ScenarioTest, DisturbancesBlock) {
   EXPECT_FALSE(only->disturbances.payload_change);
   EXPECT_FALSE(only->disturbances.stop);
   EXPECT_FALSE(parse_scenario(kMinimal, "s.yaml")->disturbances.present);
+}
+
+TEST(ScenarioTest, ContactsKey) {
+  EXPECT_EQ(parse_scenario(kMinimal, "s.yaml")->contacts, ContactMode::automatic);
+  for (auto [text, mode] :
+       {std::pair{"auto", ContactMode::automatic}, {"on", ContactMode::on}, {"off", ContactMode::off}}) {
+    auto s = parse_scenario(std::string(kMinimal) + "contacts: " + text + "\n", "s.yaml");
+    ASSERT_TRUE(s) << s.error().message;
+    EXPECT_EQ(s->contacts, mode) << text;
+  }
+  EXPECT_EQ(error_of(std::string(kMinimal) + "contacts: true\n"), "s.yaml:6: contacts: 'true' is not auto, on or off");
 }
 
 TEST(ScenarioTest, DisturbanceMistakesNameTheLine) {

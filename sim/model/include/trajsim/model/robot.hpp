@@ -106,6 +106,21 @@ class Robot {
   /// mjModel::jnt_stiffness and dof_damping change.
   Result<Robot> with_passive_parameters(const std::vector<double>& stiffness, const std::vector<double>& damping) const;
 
+  /// Whether any two of the model's geoms can ever touch: an explicit <pair>, or two geoms
+  /// of different bodies whose masks pass MuJoCo's test (contype_a & conaffinity_b or
+  /// contype_b & conaffinity_a non-zero). Conservative: <exclude> and the parent-child filter
+  /// are not consulted, so a pair they drop still counts. The URDF import's collision geoms
+  /// (contype 1, conaffinity 0) touch none of each other: the UR5 has no such pair; nor do the
+  /// shipped SCARA models (their geoms are contype 0).
+  bool geoms_can_collide() const;
+
+  /// A copy whose contact detection is on (MuJoCo's default) or off (mjDSBL_CONTACT: no
+  /// mj_collision, no contact constraints). The same robot when it already is.
+  Result<Robot> with_contacts(bool enabled) const;
+
+  /// Whether contact detection is on (mjDSBL_CONTACT not set).
+  bool contacts_enabled() const;
+
   /// The model name (MJCF <mujoco model>, URDF <robot name>), else the file stem.
   const std::string& name() const { return name_; }
 

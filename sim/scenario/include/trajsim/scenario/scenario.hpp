@@ -238,6 +238,13 @@ struct CheckSpec {
   std::optional<double> by;  //!< ... by at least this fraction of `than`'s
 };
 
+/// Whether the plant's contacts are computed (`contacts:`): `auto` (default) computes them only
+/// when some pair of the model's geoms can touch (Robot::geoms_can_collide: the contype /
+/// conaffinity masks, explicit pairs), `on` always (MuJoCo's default), `off` never. With
+/// nothing able to touch, `auto` and `on` give the same run bit for bit; `auto` skips
+/// mj_collision's work.
+enum class ContactMode { automatic, on, off };
+
 /// A validated scenario.
 struct Scenario {
   std::string name;           //!< `name:`, default: the file stem
@@ -256,10 +263,11 @@ struct Scenario {
   ComplianceSpec compliance;
   DisturbanceSpec disturbances;
   RenderSpec render;
-  double timestep = 0.001;        //!< physics step [s]
-  double control_period = 0.001;  //!< controller update period [s], a multiple of timestep
-  double hold = 1.0;              //!< window after the move [s]
-  double band = 1e-4;             //!< settling band on the tool [m]
+  double timestep = 0.001;                        //!< physics step [s]
+  double control_period = 0.001;                  //!< controller update period [s], a multiple of timestep
+  double hold = 1.0;                              //!< window after the move [s]
+  double band = 1e-4;                             //!< settling band on the tool [m]
+  ContactMode contacts = ContactMode::automatic;  //!< `contacts: auto | on | off`
   std::vector<CheckSpec> checks;
   /// The line of each key given, at the top level and one mapping down ("hold",
   /// "profile.vmax"), for messages found after parsing (where()).
