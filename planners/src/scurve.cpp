@@ -23,9 +23,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <new>
 #include <numbers>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace trajsim::planners {
@@ -302,7 +304,17 @@ std::optional<std::vector<Profile>> plan_scurve_synchronized(const std::vector<A
   std::array<int, kOnStack> plan_stack;  // index into plans, -1 rest-to-rest
   std::vector<int> plan_heap(axes.size() > kOnStack ? axes.size() : 0);
   int* plan_of = plan_heap.empty() ? plan_stack.data() : plan_heap.data();
-  std::vector<JerkLimitedPlan> plans;
+  // the general plans: up to kOnStack in raw storage, each default-initialized in place (a
+  // vector's emplace_back() value-initializes: it zeroed the ~1.9 kB of each, and allocated)
+  static_assert(std::is_trivially_destructible_v<JerkLimitedPlan>);
+  alignas(JerkLimitedPlan) unsigned char plan_storage[kOnStack * sizeof(JerkLimitedPlan)];
+  std::vector<JerkLimitedPlan> plans_heap;
+  JerkLimitedPlan* plans = reinterpret_cast<JerkLimitedPlan*>(plan_storage);
+  if (axes.size() > kOnStack) {
+    plans_heap.resize(axes.size());
+    plans = plans_heap.data();
+  }
+  size_t n_plans = 0;
   auto is_rest = [&](size_t i) -> bool { return plan_of[i] < 0; };
   double T = 0;
   bool blocked = false;
@@ -317,17 +329,17 @@ std::optional<std::vector<Profile>> plan_scurve_synchronized(const std::vector<A
       best[i] = time_optimal(std::abs(axes[i].qf - axes[i].q0), *limits);
       T = std::max(T, total(best[i]));
     } else {
-      if (plans.empty()) plans.reserve(axes.size());
-      plan_of[i] = static_cast<int>(plans.size());
-      plans.emplace_back();
-      if (plan_jerk_limited_into(state_move(axes[i]), kinematic_limits(*limits), plans.back())) return std::nullopt;
-      T = std::max(T, plans.back().durations.t_min);
-      blocked = blocked || plans.back().durations.blocked_count > 0;
+      plan_of[i] = static_cast<int>(n_plans);
+      JerkLimitedPlan* plan = plans_heap.empty() ? new (plans + n_plans) JerkLimitedPlan : plans + n_plans;
+      ++n_plans;
+      if (plan_jerk_limited_into(state_move(axes[i]), kinematic_limits(*limits), *plan)) return std::nullopt;
+      T = std::max(T, plan->durations.t_min);
+      blocked = blocked || plan->durations.blocked_count > 0;
     }
   }
   if (blocked) {
     std::vector<DurationSet> sets;
-    for (const JerkLimitedPlan& p : plans) sets.push_back(p.durations);
+    for (size_t k = 0; k < n_plans; ++k) sets.push_back(plans[k].durations);
     T = earliest_common_duration(sets, T);
   }
   // zero (every axis standing still): each axis' own optimum; else T itself must be a valid
