@@ -21,11 +21,6 @@ JointTrajectory::JointTrajectory(std::vector<Profile> axes) : axes_(std::move(ax
   }
 }
 
-void JointTrajectory::at(double t, std::vector<State>& out) const {
-  out.resize(axes_.size());
-  for (size_t i = 0; i < axes_.size(); ++i) out[i] = axes_[i].at(t);
-}
-
 std::vector<State> JointTrajectory::at(double t) const {
   std::vector<State> out;
   at(t, out);

@@ -78,14 +78,7 @@ void roots_in(const std::array<double, kMaxDegree + 1>& p, int degree, double lo
 
 }  // namespace
 
-State Segment::eval(double tau) const {
-  if (c[4] == 0 && c[5] == 0 && c[6] == 0 && c[7] == 0) {
-    // a cubic (trapezoid, S-curve, cubic spline): the same Horner steps as below without the
-    // leading zeros (0 * tau + 0 is exactly 0), so bit for bit the same values, at a third of
-    // the cost
-    return {c[0] + tau * (c[1] + tau * (c[2] + tau * c[3])), c[1] + tau * (2 * c[2] + tau * (3 * c[3])),
-            2 * c[2] + tau * (6 * c[3]), 6 * c[3]};
-  }
+State Segment::eval_general(double tau) const {
   State s;
   // q, q', q'', q''' by Horner on the coefficients scaled by the power rule
   double q = 0, v = 0, a = 0, j = 0;
@@ -117,17 +110,14 @@ Segment Segment::from_state(const char* name, double start, double duration, con
 Profile::Profile(std::vector<Segment> segments, AfterEnd after) : segments_(std::move(segments)), after_(after) {
   if (segments_.empty()) throw std::logic_error("Profile: no segments");
   duration_ = segments_.back().start + segments_.back().duration;
+  cubic_ = std::all_of(segments_.begin(), segments_.end(),
+                       [](const Segment& s) { return s.c[4] == 0 && s.c[5] == 0 && s.c[6] == 0 && s.c[7] == 0; });
 }
 
-State Profile::at(double t) const {
-  if (!(t > 0)) return start_state();  // also catches NaN: hold the start
-  if (t >= duration_) return end_state();
-  // the last segment starting at or before t: a scan from the end (profiles have a few
-  // segments; this is what upper_bound found, in fewer instructions)
-  const Segment* first = segments_.data();
-  const Segment* s = first + segments_.size() - 1;
-  while (s != first && s->start > t) --s;
-  return s->eval(std::min(t - s->start, s->duration));
+Profile::Profile(std::vector<Segment> segments, AfterEnd after, CubicSegments)
+    : segments_(std::move(segments)), after_(after), cubic_(true) {
+  if (segments_.empty()) throw std::logic_error("Profile: no segments");
+  duration_ = segments_.back().start + segments_.back().duration;
 }
 
 State Profile::start_state() const {

@@ -206,7 +206,7 @@ Profile build(const AxisRequest& r, const Timing& t, double jmax) {
     s.c[3] = jerk[k] / 6;
     start += len[k];
   }
-  return Profile(std::move(segs), AfterEnd::rest);  // every S-curve ends at rest
+  return Profile(std::move(segs), AfterEnd::rest, CubicSegments{});  // every S-curve ends at rest
 }
 
 // the S-curve for a checked request under its limits l, whose time-optimal timing is best:

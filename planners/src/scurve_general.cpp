@@ -982,7 +982,7 @@ Profile PhaseProfile::to_profile() const {
     s.c[2] = b[k].a / 2;
     s.c[3] = j[k] / 6;
   }
-  return Profile(std::move(segs));
+  return Profile(std::move(segs), AfterEnd::frozen, CubicSegments{});  // phases of constant jerk
 }
 
 bool DurationSet::allows(double T) const {

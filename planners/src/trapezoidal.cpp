@@ -192,7 +192,7 @@ Profile build(const AxisRequest& r, const Plan& p, const Brake& b = {}) {
   s = {s.q + p.vc * p.t2, p.vc, a3, 0};
   segs.push_back(Segment::from_state("decel", t0 + p.t1 + p.t2, p.t3, s));
   // ending at rest, the decel phase's -a is not the state after the move
-  return Profile(std::move(segs), r.vf == 0 ? AfterEnd::rest : AfterEnd::frozen);
+  return Profile(std::move(segs), r.vf == 0 ? AfterEnd::rest : AfterEnd::frozen, CubicSegments{});
 }
 
 // the extremal profiles' durations from r (within vmax), ascending, one per profile

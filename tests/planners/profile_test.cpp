@@ -3,8 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "support/profile_checks.hpp"
 #include "support/test_env.hpp"
@@ -64,6 +66,42 @@ TEST(ProfileTest, FindsThePhaseContainingT) {
   EXPECT_NEAR(p.at(0.999).v, 1, kEvalTol);
   EXPECT_NEAR(p.at(1.0).v, 2, kEvalTol);
   EXPECT_NEAR(p.at(2.0).q, 3, kEvalTol);
+}
+
+TEST(ProfileTest, CubicSegmentsEvaluateBitForBitAsTheGeneralPath) {
+  // random cubic phases: at() through the CubicSegments shortcut, through the checking
+  // constructor (which finds them cubic) and Segment::eval_general give the same bits; a
+  // quintic segment is evaluated in full by the checking constructor's profile
+  std::mt19937_64 rng(testing::test_seed());
+  std::uniform_real_distribution<double> u(-2, 2);
+  std::vector<Segment> segs;
+  double start = 0;
+  for (int k = 0; k < 7; ++k) {
+    const double len = 0.1 + 0.2 * (u(rng) + 2);
+    segs.push_back(Segment::from_state("phase", start, len, State{u(rng), u(rng), u(rng), u(rng)}));
+    start += len;
+  }
+  const Profile tagged(segs, AfterEnd::frozen, CubicSegments{}), checked(segs);
+  for (int i = 0; i <= 1000; ++i) {
+    const double t = start * i / 1000;
+    const State a = tagged.at(t), b = checked.at(t);
+    EXPECT_EQ(a.q, b.q);
+    EXPECT_EQ(a.v, b.v);
+    EXPECT_EQ(a.a, b.a);
+    EXPECT_EQ(a.j, b.j);
+    const Segment* s = &segs.back();
+    while (s != &segs.front() && s->start > t) --s;
+    const State g = s->eval_general(std::min(t - s->start, s->duration));
+    EXPECT_EQ(a.q, g.q);
+    EXPECT_EQ(a.v, g.v);
+    EXPECT_EQ(a.a, g.a);
+  }
+  Segment quintic;
+  quintic.duration = 1;
+  quintic.c[5] = 1;  // q = tau^5
+  const Profile p({quintic});
+  EXPECT_DOUBLE_EQ(p.at(0.5).q, std::pow(0.5, 5));
+  EXPECT_DOUBLE_EQ(p.at(0.5).j, 60 * 0.25);
 }
 
 TEST(ProfileTest, PeaksOfAKnownPolynomial) {

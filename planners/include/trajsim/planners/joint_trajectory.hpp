@@ -21,8 +21,14 @@ class JointTrajectory {
   const Profile& axis(size_t i) const { return axes_.at(i); }
   const std::vector<Profile>& axes() const { return axes_; }
 
-  /// The state of every axis at time t [s], written into out (resized to size()).
-  void at(double t, std::vector<State>& out) const;
+  /// The state of every axis at time t [s], written into out (resized to size()). Inline,
+  /// with Profile::at: the sampling loop of every run and of a caller's controller.
+  void at(double t, std::vector<State>& out) const {
+    const size_t n = axes_.size();
+    if (out.size() != n) out.resize(n);
+    State* o = out.data();
+    for (const Profile& p : axes_) *o++ = p.at(t);
+  }
   std::vector<State> at(double t) const;
 
  private:

@@ -6,6 +6,7 @@
 // coefficients of q(tau) = sum_k c[k] tau^k in local time tau = t - start.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <string>
 #include <vector>
@@ -31,7 +32,20 @@ struct Segment {
   std::array<double, kMaxDegree + 1> c{};  //!< q(tau) = sum c[k] tau^k, tau in [0, duration]
 
   /// State at local time tau (not clamped).
-  State eval(double tau) const;
+  State eval(double tau) const {
+    if (c[4] == 0 && c[5] == 0 && c[6] == 0 && c[7] == 0) return eval_cubic(tau);
+    return eval_general(tau);
+  }
+
+  /// eval() of a segment of degree <= 3 (c[4..7] zero): Horner without the zero terms, bit for
+  /// bit eval_general's values (0 * tau + 0 is exactly 0) at a third of the cost.
+  State eval_cubic(double tau) const {
+    return {c[0] + tau * (c[1] + tau * (c[2] + tau * c[3])), c[1] + tau * (2 * c[2] + tau * (3 * c[3])),
+            2 * c[2] + tau * (6 * c[3]), 6 * c[3]};
+  }
+
+  /// eval() by Horner over all kMaxDegree + 1 coefficients.
+  State eval_general(double tau) const;
 
   /// Segment for q(tau) = q + v tau + a tau^2/2 + j tau^3/6 (trapezoid and S-curve phases).
   static Segment from_state(const char* name, double start, double duration, const State& s);
@@ -57,6 +71,11 @@ enum class AfterEnd {
   rest,
 };
 
+/// Tag for Profile's constructor: every segment is of degree <= 3 (c[4..7] zero), as the
+/// caller built them (trapezoid, S-curve, cubic spline and LSPB phases: Segment::from_state
+/// or four coefficients); at() then evaluates them as cubics without checking.
+struct CubicSegments {};
+
 /// One axis' trajectory. Before 0 it holds the start state, from duration() on
 /// the end state (see AfterEnd; the state is never extrapolated).
 class Profile {
@@ -65,9 +84,22 @@ class Profile {
   /// Takes segments that are contiguous from t = 0 (start[i+1] = start[i] + duration[i]).
   /// An empty list is a programmer error.
   explicit Profile(std::vector<Segment> segments, AfterEnd after = AfterEnd::frozen);
+  /// The same for segments known to be cubics (see CubicSegments).
+  Profile(std::vector<Segment> segments, AfterEnd after, CubicSegments);
 
   double duration() const { return duration_; }
-  State at(double t) const;
+  /// (inline: sampling several axes per time step is the hot loop of a run)
+  State at(double t) const {
+    if (!(t > 0)) return start_state();  // also catches NaN: hold the start
+    if (t >= duration_) return end_state();
+    // the last segment starting at or before t: a scan from the end (profiles have a few
+    // segments; this is what upper_bound found, in fewer instructions)
+    const Segment* first = segments_.data();
+    const Segment* s = first + segments_.size() - 1;
+    while (s != first && s->start > t) --s;
+    const double tau = std::min(t - s->start, s->duration);
+    return cubic_ ? s->eval_cubic(tau) : s->eval(tau);
+  }
   State start_state() const;
   State end_state() const;
   const std::vector<Segment>& segments() const { return segments_; }
@@ -79,6 +111,7 @@ class Profile {
   std::vector<Segment> segments_;
   double duration_ = 0;
   AfterEnd after_ = AfterEnd::frozen;
+  bool cubic_ = false;  //!< every segment of degree <= 3 (Segment::eval_cubic)
 };
 
 /// Largest |d^k q / dt^k| of a segment over [0, duration], for order k in 1..3,
