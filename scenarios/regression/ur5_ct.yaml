@@ -24,3 +24,10 @@ checks:
     lower: septic           # measured 1.34e-7 m
     than: trapezoidal       # measured 5.31e-7 m
     by: 0.5
+  # the verdict: an exact computed torque within the limits raises no flag (a bool reads 1 or 0)
+  - metric: verdict.torque_saturated
+    profile: quintic
+    max: 0
+  - metric: verdict.not_settled
+    profile: quintic
+    max: 0

@@ -9,6 +9,7 @@
 #include "cli_util.hpp"
 #include "sweep_command.hpp"
 #include "render_flags.hpp"
+#include "trajsim/io/text.hpp"
 #include "trajsim/render/render_run.hpp"
 #include "trajsim/campaign/run_scenario.hpp"
 
@@ -20,7 +21,26 @@ struct RunOptions {
   std::string profile;
   std::string out;
   RenderFlags render;
+  bool strict = false;
 };
+
+// the verdict line: "ok (no flag)" or each raised flag with its figures
+std::string verdict_text(const sim::Verdict& v, const sim::Summary& s) {
+  if (v.flags.empty()) return "no flag";
+  std::string t;
+  auto add = [&](const std::string& x) { t += (t.empty() ? "" : ", ") + x; };
+  if (v.torque_saturated) {
+    add(sim::format_value("torque_saturated (%.4g s, ", v.saturated_time) +
+        sim::format_value("%.3g%% of the run)", 100 * v.saturated_fraction));
+  }
+  if (v.not_settled) add("not_settled");
+  if (v.tracking_error) {
+    add(sim::format_value("tracking_error (tool max %.4g mm", s.tracking.tool_max * 1e3) +
+        sim::format_value(" > %.4g mm)", v.tool_error_bound * 1e3));
+  }
+  if (v.model_mismatch) add("model_mismatch (" + v.mismatch + ")");
+  return t;
+}
 
 std::string list_text(const std::vector<double>& v, double scale, const char* fmt) {
   std::string s;
@@ -79,9 +99,12 @@ int run_run(const RunOptions& o) {
                 op.weight_time, op.weight_jerk, s.planner->times.back(), op.iterations, op.solve_time,
                 op.status.c_str());
   }
+  if (s.verdict) std::printf("\n  verdict: %s", verdict_text(*s.verdict, s).c_str());
   std::printf("\n  wall time %.3f s of simulation", report->wall_s);
   std::printf("\n  wrote %s/run.h5 and %s/summary.json\n", report->out_dir.c_str(), report->out_dir.c_str());
-  if (!o.render.render && !o.render.frames) return 0;
+  // --strict: a flagged run fails the command (after its files are written, and its pictures)
+  const int status = o.strict && s.verdict && !s.verdict->flags.empty() ? 1 : 0;
+  if (!o.render.render && !o.render.frames) return status;
 
   // the pictures, from the recording just written
   render->cancel = cancel;
@@ -101,7 +124,7 @@ int run_run(const RunOptions& o) {
   if (!pictures->plots.empty()) {
     std::printf("  wrote %zu plots in %s/plots/\n", pictures->plots.size(), report->out_dir.c_str());
   }
-  return 0;
+  return status;
 }
 
 }  // namespace
@@ -117,13 +140,18 @@ std::function<int()> add_run_command(CLI::App& app) {
       "SIGINT/SIGTERM stops the simulation or the rendering and removes what was begun (a second\n"
       "signal kills at once). The directory is locked while it is written: a second trajsim\n"
       "writing it is refused.\n"
-      "Exit status: 0 ran (see ok), 1 rendering failed (the run's files are complete), 2 bad input,\n"
-      "130 interrupted.");
+      "summary.json's verdict (and the verdict line) flags a run that completed but did not do what\n"
+      "was asked: torque_saturated, not_settled, tracking_error (tool max error over the move above\n"
+      "the scenario's tool_error_bound, default 10 mm), model_mismatch (the controller's payload is\n"
+      "not the plant's); --strict exits 1 on any flag.\n"
+      "Exit status: 0 ran (see ok and the verdict), 1 rendering failed (the run's files are\n"
+      "complete) or --strict and a flag, 2 bad input, 130 interrupted.");
   run->add_option("scenario", o->scenario, "scenario YAML file")->required();
   run->add_option("--profile", o->profile,
                   "profile to run instead of the scenario's (cubic quintic septic trapezoidal scurve; "
-                  "path scenarios: cubic_spline lspb bspline5)");
+                  "path scenarios: cubic_spline lspb bspline5 scurve)");
   run->add_option("--out", o->out, "output directory");
+  run->add_flag("--strict", o->strict, "exit 1 when the verdict raises a flag (the files are still written)");
   add_render_flags(*run, o->render);
   return [o] { return run_run(*o); };
 }

@@ -39,6 +39,36 @@ TEST(RunCommandTest, RunsTheDefaultScenario) {
   EXPECT_TRUE(fs::exists(out + "/run.h5"));
 }
 
+TEST(RunCommandTest, TheVerdictLineAndStrict) {
+  // ur5_p2p under computed torque with kp 1e12: the loop saturates every actuator and the tool
+  // misses by metres, yet nothing diverges (ok); the verdict says so, and --strict fails
+  const std::string dir = temp("verdict");
+  fs::create_directories(dir);
+  std::string text = read(source_dir() + "/scenarios/ur5_p2p.yaml");
+  text.replace(text.find("../models"), 9, source_dir() + "/models");
+  for (auto [from, to] : {std::pair{"  type: pd", "  type: computed_torque #"},
+                          {"  kp: [", "  kp: 1.0e12 #["},
+                          {"  kd: [", "  kd: 2.0e6 #["}}) {
+    const size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, std::string(from).size(), to);
+  }
+  std::ofstream(dir + "/bad.yaml") << text;
+  auto r = run_command(bin() + " run " + dir + "/bad.yaml --out " + dir + "/bad --strict");
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("computed_torque on ur5: ok"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("  verdict: torque_saturated ("), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(", not_settled, tracking_error (tool max "), std::string::npos) << r.out;
+  const auto j = nlohmann::json::parse(read(dir + "/bad/summary.json"));
+  EXPECT_EQ(j["ok"], true);
+  EXPECT_EQ(j["verdict"]["flags"], (nlohmann::json{"torque_saturated", "not_settled", "tracking_error"}));
+  // without --strict the same run exits 0; the default scenario raises no flag
+  EXPECT_EQ(run_command(bin() + " run " + dir + "/bad.yaml --out " + dir + "/bad2").status, 0);
+  auto good = run_command(bin() + " run " + source_dir() + "/scenarios/ur5_p2p.yaml --strict --out " + dir + "/good");
+  EXPECT_EQ(good.status, 0) << good.out << good.err;
+  EXPECT_NE(good.out.find("  verdict: no flag"), std::string::npos) << good.out;
+}
+
 TEST(RunCommandTest, RenderWritesAVideoOfTheWholeRunAndThePlots) {
   if (run_command("command -v ffmpeg >/dev/null && command -v gnuplot >/dev/null").status != 0) {
     GTEST_SKIP() << "ffmpeg or gnuplot is not installed (tools/install-deps.sh)";

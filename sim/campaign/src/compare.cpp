@@ -242,6 +242,7 @@ std::optional<Error> check_metric_paths(const Scenario& s) {
   all.disturbances = DisturbanceSummary{};
   all.disturbances->stop = DisturbanceSummary::Stop{};
   all.vibration = VibrationSummary{};
+  all.verdict = Verdict{};
   const nlohmann::ordered_json root = to_json(all);
   const std::string src = s.path.empty() ? s.name : s.path;
   auto check = [&](const std::string& path, int line) -> std::optional<Error> {

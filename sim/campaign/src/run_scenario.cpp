@@ -496,6 +496,36 @@ Result<planners::JointTrajectory> plan_scenario(const Scenario& s, const Robot& 
   return shaped(s, std::move(traj).value(), *name, modes);
 }
 
+Verdict judge_run(const Summary& summary, const Scenario& s) {
+  Verdict v;
+  v.saturated_time = summary.torque.saturated_time;
+  v.saturated_fraction = summary.duration + s.hold > 0 ? v.saturated_time / (summary.duration + s.hold) : 0;
+  v.torque_saturated = v.saturated_time > 0;
+  v.not_settled = !summary.settling.settled;
+  v.tool_error_bound = s.tool_error_bound;
+  v.tracking_error = summary.tracking.tool_max > s.tool_error_bound;
+  if (std::abs(s.controller.payload_mass - s.payload.mass) > 1e-12) {
+    v.mismatch = "payload " + format_number(s.controller.payload_mass) + " kg believed, " +
+                 format_number(s.payload.mass) + " kg carried";
+  }
+  if (const auto& pc = s.disturbances.payload_change) {
+    if (std::abs(pc->mass - s.controller.payload_mass) > 1e-12) {
+      v.mismatch += (v.mismatch.empty() ? "" : "; ");
+      v.mismatch += "payload " + format_number(pc->mass) + " kg from " + format_number(pc->time) + " s, " +
+                    format_number(s.controller.payload_mass) + " kg believed";
+    }
+  }
+  v.model_mismatch = !v.mismatch.empty();
+  const std::pair<bool, const char*> flags[] = {{v.torque_saturated, "torque_saturated"},
+                                                {v.not_settled, "not_settled"},
+                                                {v.tracking_error, "tracking_error"},
+                                                {v.model_mismatch, "model_mismatch"}};
+  for (const auto& [raised, name] : flags) {
+    if (raised) v.flags.emplace_back(name);
+  }
+  return v;
+}
+
 std::string robot_model_sha256(const Robot& robot) {
   // the compiled model's binary image (mj_saveModel into a buffer): every number the physics
   // and the metadata use, whatever files (URDF, MJCF, meshes, includes) it was built from
@@ -745,6 +775,7 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
     report.summary.disturbances = describe_disturbances(s, *robot, disturbances, outcome);
     report.summary.disturbances->stop = stop;
   }
+  report.summary.verdict = judge_run(report.summary, s);
   // the pair: run.h5 complete, then summary.json naming its bytes and digest, renamed as one unit
   auto h5 = (*recorder)->close();
   if (!h5) return h5.error();

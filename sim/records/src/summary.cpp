@@ -380,6 +380,30 @@ Result<Summary> read_summary(const J& j) {
     v.decay_rate = r.number(vb, "vibration", "decay_rate");
     s.vibration = v;
   }
+  // verdict (written by run_scenario; optional when reading)
+  if (j.is_object() && j.contains("verdict")) {
+    const J& vd = r.group(j, "verdict");
+    Verdict v;
+    v.torque_saturated = r.boolean(vd, "verdict", "torque_saturated");
+    v.saturated_time = r.number(vd, "verdict", "saturated_time");
+    v.saturated_fraction = r.number(vd, "verdict", "saturated_fraction");
+    v.not_settled = r.boolean(vd, "verdict", "not_settled");
+    v.tracking_error = r.boolean(vd, "verdict", "tracking_error");
+    v.tool_error_bound = r.number(vd, "verdict", "tool_error_bound");
+    v.model_mismatch = r.boolean(vd, "verdict", "model_mismatch");
+    v.mismatch = r.text(vd, "verdict", "mismatch");
+    if (const J* fl = r.get(vd, "verdict", "flags"); fl != nullptr) {
+      if (!fl->is_array()) r.error = Error{"verdict.flags: expected an array of names"};
+      for (std::size_t i = 0; fl->is_array() && i < fl->size(); ++i) {
+        if (!(*fl)[i].is_string()) {
+          r.error = Error{"verdict.flags[" + std::to_string(i) + "]: expected a name"};
+          break;
+        }
+        v.flags.push_back((*fl)[i].template get<std::string>());
+      }
+    }
+    s.verdict = std::move(v);
+  }
   // record (written by run_scenario; optional when reading)
   if (j.is_object() && j.contains("record")) {
     const J& rc = r.group(j, "record");
@@ -685,6 +709,18 @@ ordered_json to_json(const Summary& s) {
     vb["amplitude"] = number(s.vibration->amplitude);
     vb["amplitude_end"] = number(s.vibration->amplitude_end);
     vb["decay_rate"] = number(s.vibration->decay_rate);
+  }
+  if (s.verdict) {
+    ordered_json& vd = j["verdict"];
+    vd["torque_saturated"] = s.verdict->torque_saturated;
+    vd["saturated_time"] = number(s.verdict->saturated_time);
+    vd["saturated_fraction"] = number(s.verdict->saturated_fraction);
+    vd["not_settled"] = s.verdict->not_settled;
+    vd["tracking_error"] = s.verdict->tracking_error;
+    vd["tool_error_bound"] = number(s.verdict->tool_error_bound);
+    vd["model_mismatch"] = s.verdict->model_mismatch;
+    vd["mismatch"] = s.verdict->mismatch;
+    vd["flags"] = s.verdict->flags;
   }
   if (s.record) {
     ordered_json& rc = j["record"];

@@ -575,7 +575,7 @@ Result<Scenario> read_scenario(const YamlReader& r, const YAML::Node& root, cons
   if (auto e = r.known_keys(
           root, "",
           {"name", "robot", "start", "goal", "path", "profile", "controller", "payload", "compliance", "disturbances",
-           "render", "timestep", "control_period", "hold", "band", "contacts", "checks"})) {
+           "render", "timestep", "control_period", "hold", "band", "contacts", "tool_error_bound", "checks"})) {
     return *e;
   }
   Scenario s;
@@ -662,6 +662,9 @@ Result<Scenario> read_scenario(const YamlReader& r, const YAML::Node& root, cons
     if (present(root[key])) {
       if (auto e = r.positive(root[key], key, *dst)) return *e;
     }
+  }
+  if (present(root["tool_error_bound"])) {
+    if (auto e = r.positive(root["tool_error_bound"], "tool_error_bound", s.tool_error_bound)) return *e;
   }
   if (present(root["contacts"])) {
     const YAML::Node c = root["contacts"];

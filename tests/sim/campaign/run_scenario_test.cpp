@@ -131,6 +131,32 @@ TEST(RunScenarioTest, ContactsOffWhereNothingCanTouchIsTheSameRun) {
   EXPECT_EQ(sa, sb);
 }
 
+TEST(RunScenarioTest, TheVerdictFlagsWhatWentWrong) {
+  // judge_run on summaries by hand: each flag from its own metric
+  Scenario s = ur5_short();
+  Summary m;
+  m.duration = 1.0;
+  m.settling.settled = true;
+  m.tracking.tool_max = 0.005;
+  EXPECT_TRUE(judge_run(m, s).flags.empty());
+  m.torque.saturated_time = 0.3;  // of move 1.0 + hold 0.2
+  m.settling.settled = false;
+  m.tracking.tool_max = 0.02;
+  s.payload.mass = 1.0;  // the controller believes 0.5 kg
+  const Verdict v = judge_run(m, s);
+  EXPECT_EQ(v.flags, (std::vector<std::string>{"torque_saturated", "not_settled", "tracking_error", "model_mismatch"}));
+  EXPECT_DOUBLE_EQ(v.saturated_fraction, 0.25);
+  EXPECT_EQ(v.tool_error_bound, 0.01);
+  EXPECT_EQ(v.mismatch, "payload 0.5 kg believed, 1 kg carried");
+  s.tool_error_bound = 0.05;
+  EXPECT_FALSE(judge_run(m, s).tracking_error);
+  // a real run: the summary carries it, and the clean default raises nothing
+  auto r = run_scenario(ur5_short(), "scurve", temp_dir("verdict"));
+  ASSERT_TRUE(r) << r.error().message;
+  ASSERT_TRUE(r->summary.verdict);
+  EXPECT_TRUE(r->summary.verdict->flags.empty()) << r->summary.verdict->flags.front();
+}
+
 TEST(RunScenarioTest, ZeroNoiseIsNoNoise) {
   // a disturbances block whose noise is all zero leaves the run bit for bit as without it
   const std::string a = temp_dir("noise_none"), b = temp_dir("noise_zero");

@@ -294,6 +294,39 @@ TEST(SummaryJson, DisturbancesAreOptionalAndRoundTrip) {
   EXPECT_EQ(parse_error(bad), "disturbances.stop.joint_distance: missing");
 }
 
+TEST(SummaryJson, VerdictIsOptionalAndRoundTrips) {
+  Summary s = sample_summary();
+  EXPECT_FALSE(to_json(s).contains("verdict"));
+  s.verdict = Verdict{true,
+                      0.25,
+                      0.125,
+                      true,
+                      true,
+                      0.01,
+                      true,
+                      "payload 0.5 kg believed, 1 kg carried",
+                      {"torque_saturated", "not_settled", "tracking_error", "model_mismatch"}};
+  const ordered_json j = to_json(s);
+  EXPECT_EQ(keys(j["verdict"]),
+            (std::vector<std::string>{"torque_saturated", "saturated_time", "saturated_fraction", "not_settled",
+                                      "tracking_error", "tool_error_bound", "model_mismatch", "mismatch", "flags"}));
+  auto back = parse_summary(summary_text(s));
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(*back, s);
+  // a clean run: no flag, an empty list
+  s.verdict = Verdict{};
+  back = parse_summary(summary_text(s));
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(*back, s);
+  EXPECT_TRUE(to_json(s)["verdict"]["flags"].empty());
+  json bad = as_json(s);
+  bad["verdict"].erase("not_settled");
+  EXPECT_EQ(parse_error(bad), "verdict.not_settled: missing");
+  bad = as_json(s);
+  bad["verdict"]["flags"] = {1};
+  EXPECT_EQ(parse_error(bad), "verdict.flags[0]: expected a name");
+}
+
 TEST(SummaryJson, ShaperIsOptionalAndRoundTrips) {
   Summary s = sample_summary();
   EXPECT_FALSE(to_json(s).contains("shaper"));

@@ -161,7 +161,8 @@ TEST(ScenarioTest, ErrorsNameFileLineAndKeyPath) {
   const std::string base = kMinimal;
   EXPECT_EQ(error_of(base + "vmaxx: 3\n"),
             "s.yaml:6: vmaxx: unknown key (known here: name, robot, start, goal, path, profile, controller, payload, "
-            "compliance, disturbances, render, timestep, control_period, hold, band, contacts, checks)");
+            "compliance, disturbances, render, timestep, control_period, hold, band, contacts, tool_error_bound, "
+            "checks)");
   EXPECT_EQ(
       error_of("robot: a.xml\nstart: [0]\ngoal: [1]\nprofile: {type: quintic, vmaxx: 1}\ncontroller: {kp: 1, kd: 1}\n"),
       "s.yaml:4: profile.vmaxx: unknown key (known here: type, duration, vmax, amax, jmax, weight_time, "
@@ -297,6 +298,11 @@ TEST(ScenarioTest, ContactsKey) {
     EXPECT_EQ(s->contacts, mode) << text;
   }
   EXPECT_EQ(error_of(std::string(kMinimal) + "contacts: true\n"), "s.yaml:6: contacts: 'true' is not auto, on or off");
+  // the verdict's tracking bound: 10 mm unless given, positive
+  EXPECT_EQ(parse_scenario(kMinimal, "s.yaml")->tool_error_bound, 0.01);
+  EXPECT_EQ(parse_scenario(std::string(kMinimal) + "tool_error_bound: 0.002\n", "s.yaml")->tool_error_bound, 0.002);
+  EXPECT_EQ(error_of(std::string(kMinimal) + "tool_error_bound: 0\n"),
+            "s.yaml:6: tool_error_bound: 0 must be positive");
 }
 
 TEST(ScenarioTest, DisturbanceMistakesNameTheLine) {

@@ -125,6 +125,12 @@ struct RunOptions {
   int h5_deflate_level = 1;
 };
 
+/// The verdict on a completed run (summary.json "verdict"): torque saturation (any clipped
+/// command: its time and fraction of move + hold), not settled, the tool's tracking error over
+/// the move beyond s.tool_error_bound, and a controller model that is not the plant (the
+/// payload it believes against the one carried, or a payload change it is not told of).
+Verdict judge_run(const Summary& summary, const Scenario& s);
+
 /// Runs the scenario with `profile` (empty: the scenario's own) and writes
 /// <out_dir>/run.h5 and <out_dir>/summary.json as one unit (commit_with_record: summary.json
 /// records run.h5's size and SHA-256, and is renamed last). The directory is locked for the

@@ -197,6 +197,21 @@ struct DisturbanceSummary {
   bool operator==(const DisturbanceSummary&) const = default;
 };
 
+/// "verdict": what is wrong with a run that completed. `ok` keeps its meaning (no numerical
+/// failure); these flags say whether the run did what was asked (run_scenario's judge_run).
+struct Verdict {
+  bool torque_saturated = false;   //!< an actuator command was clipped at some control update
+  double saturated_time = 0;       //!< [s], torque.saturated_time
+  double saturated_fraction = 0;   //!< saturated_time / (move + hold)
+  bool not_settled = false;        //!< the tool did not stay within the band by the hold's end
+  bool tracking_error = false;     //!< tracking.tool_max over tool_error_bound
+  double tool_error_bound = 0;     //!< [m], the scenario's `tool_error_bound`
+  bool model_mismatch = false;     //!< the controller's model is not the plant (see mismatch)
+  std::string mismatch;            //!< what differs, e.g. "payload 0.5 kg believed, 1 kg carried"; "" when none
+  std::vector<std::string> flags;  //!< the raised flags' names, in the order above
+  bool operator==(const Verdict&) const = default;
+};
+
 /// The contents of summary.json; units SI (see the metric groups for each field).
 struct Summary {
   /// Scenario name.
@@ -235,6 +250,8 @@ struct Summary {
   std::optional<DisturbanceSummary> disturbances;
   /// "vibration": null when the hold window has no ringing (or absent: older summaries)
   std::optional<VibrationSummary> vibration;
+  /// "verdict": run_scenario always writes it; optional when reading (older summaries).
+  std::optional<Verdict> verdict;
   /// "record": run_scenario always writes it; optional when reading (older summaries, and
   /// summaries built in memory). Readers that adopt a run from disk require it.
   std::optional<RunRecord> record;

@@ -268,6 +268,9 @@ struct Scenario {
   double hold = 1.0;                              //!< window after the move [s]
   double band = 1e-4;                             //!< settling band on the tool [m]
   ContactMode contacts = ContactMode::automatic;  //!< `contacts: auto | on | off`
+  /// The tool tracking error over the move beyond which summary.json's verdict flags the run
+  /// (`tool_error_bound`, [m], > 0; default 10 mm).
+  double tool_error_bound = 0.01;
   std::vector<CheckSpec> checks;
   /// The line of each key given, at the top level and one mapping down ("hold",
   /// "profile.vmax"), for messages found after parsing (where()).
