@@ -54,6 +54,46 @@ TEST(CheckCommandTest, CheckExitCodesAndJunit) {
   EXPECT_EQ(bad.status, 2);
 }
 
+TEST(CheckCommandTest, ABrokenScenarioIsAnErrorCaseAndTheRestStillRun) {
+  // a directory of four: one passing, one malformed YAML, one with a plan it cannot make, one
+  // without checks
+  const std::string dir = temp("check_broken");
+  fs::create_directories(dir + "/in");
+  std::string text = read(source_dir() + "/scenarios/scara_p2p.yaml");
+  text.replace(text.find("../models"), 9, source_dir() + "/models");
+  const std::string check = "checks:\n  - metric: settling.overshoot\n    profile: quintic\n    max: 1.0\n";
+  std::ofstream(dir + "/in/a_pass.yaml") << text << check;
+  std::ofstream(dir + "/in/b_broken.yaml") << "name: [unclosed\n";
+  std::string infeasible = text;  // a duration far below the minimum: the plan fails when it runs
+  infeasible.replace(infeasible.find("profile:"), 8, "profile:\n  duration: 0.001");
+  std::ofstream(dir + "/in/c_infeasible.yaml") << infeasible << check;
+  std::ofstream(dir + "/in/d_unchecked.yaml") << text;
+  auto r = run_command(bin() + " check " + dir + "/in --out " + dir + "/out --junit " + dir + "/all.xml");
+  EXPECT_EQ(r.status, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("trajsim check: " + dir + "/in/b_broken.yaml:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("duration"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("1 passed, 0 failed, 2 scenarios could not run, 1 without checks"), std::string::npos) << r.out;
+  const std::string xml = read(dir + "/all.xml");
+  EXPECT_NE(xml.find("<testsuite name=\"b_broken\" tests=\"1\" failures=\"0\" errors=\"1\""), std::string::npos) << xml;
+  EXPECT_NE(xml.find("<error message=\"" + dir + "/in/b_broken.yaml:"), std::string::npos) << xml;
+  EXPECT_NE(xml.find("<skipped message=\"the scenario has no checks\"/>"), std::string::npos) << xml;
+  EXPECT_NE(xml.find("<testsuites name=\"trajsim check\" tests=\"4\" failures=\"0\" errors=\"2\" time=\""),
+            std::string::npos)
+      << xml;
+  size_t errors = 0;
+  for (size_t at = 0; (at = xml.find("<error ", at)) != std::string::npos; ++at) ++errors;
+  EXPECT_EQ(errors, 2u);
+  // the passing scenario ran, and its suite has the runs' time
+  EXPECT_TRUE(fs::exists(dir + "/out/scara_p2p/quintic/summary.json"));
+  // --require-checks: a scenario without checks fails (exit 1), reported as a failure
+  auto strict = run_command(bin() + " check " + dir + "/in/d_unchecked.yaml " + dir + "/in/a_pass.yaml --out " + dir +
+                            "/out2 --require-checks --junit " + dir + "/strict.xml");
+  EXPECT_EQ(strict.status, 1) << strict.out << strict.err;
+  EXPECT_NE(strict.out.find("no checks (FAIL: --require-checks)"), std::string::npos) << strict.out;
+  EXPECT_NE(read(dir + "/strict.xml").find("<failure message=\"the scenario has no checks (--require-checks)\"/>"),
+            std::string::npos);
+}
+
 TEST(CheckCommandTest, ChecksReadTheComparisonColumns) {
   // move_time and cycle_time are comparison columns, not summary.json keys: a check on
   // them reports the same numbers comparison.json holds
