@@ -151,9 +151,12 @@ Result<JointTrajectory> plan_via(planners::PathFamily family, const PlanOptions&
   if (via.points.size() > most) {
     return Error{"--via: " + std::to_string(via.points.size() - 2) + " points (" + std::to_string(via.points.size()) +
                  " via points with --q0 and --qf); " +
-                 (optimized ? "the bspline5 optimizer takes at most " + std::to_string(most) +
-                                  " (its work grows as the cube of the count; give --times to skip it)"
-                            : "a plan takes at most " + std::to_string(most))};
+                 (!optimized ? "a plan takes at most " + std::to_string(most)
+                  : family == PathFamily::scurve
+                      ? "scurve takes its via states from the bspline5 optimizer, which takes at most " +
+                            std::to_string(most) + " (its work grows as the cube of the count)"
+                      : "the bspline5 optimizer takes at most " + std::to_string(most) +
+                            " (its work grows as the cube of the count; give --times to skip it)")};
   }
   if (optimized) {
     // no times: the optimizer chooses the intervals under the limits

@@ -236,6 +236,35 @@ TEST(PlanCommandTest, QuinticBSplineThroughViaPoints) {
   EXPECT_LE(j["peak"]["jerk"].get<double>(), 10 + 1e-9);
 }
 
+TEST(PlanCommandTest, SCurveThroughViaPoints) {
+  // the via states of the bspline5 optimum, time-optimal between them: no longer than it, within
+  // the limits
+  const std::string points = "--q0 0 --via '1;0.5' --qf 2 --vmax 1 --amax 2 --jmax 10 --json";
+  auto b = run_command(plan("--profile bspline5 " + points));
+  auto s = run_command(plan("--profile scurve " + points));
+  ASSERT_EQ(b.status, 0) << b.err;
+  ASSERT_EQ(s.status, 0) << s.err;
+  const auto jb = nlohmann::json::parse(b.out), js = nlohmann::json::parse(s.out);
+  EXPECT_LE(js["duration"].get<double>(), jb["duration"].get<double>() * (1 + 1e-12));
+  EXPECT_LE(js["peak"]["velocity"].get<double>(), 1 + 1e-9);
+  EXPECT_LE(js["peak"]["acceleration"].get<double>(), 2 + 1e-9);
+  EXPECT_LE(js["peak"]["jerk"].get<double>(), 10 + 1e-9);
+  // seven S-curve phases per segment, three segments
+  EXPECT_EQ(js["phases"].size(), 21u);
+  // no --times (its times are its own), and every limit is needed
+  auto t = run_command(plan("--profile scurve --q0 0 --via 1 --qf 2 --times 0,1,2 --vmax 1 --amax 2 --jmax 10"));
+  EXPECT_EQ(t.status, 2);
+  EXPECT_EQ(t.err.rfind("trajsim plan: --times: not for scurve through via points", 0), 0u) << t.err;
+  auto l = run_command(plan("--profile scurve --q0 0 --via 1 --qf 2 --vmax 1 --amax 2"));
+  EXPECT_EQ(l.status, 2);
+  EXPECT_EQ(l.err,
+            "trajsim plan: --vmax, --amax and --jmax: required for scurve through via points (joint 0 lacks one)\n");
+  // without --via, scurve is the point-to-point S-curve
+  auto p2p = run_command(plan("--profile scurve --q0 0 --qf 2 --vmax 1 --amax 2 --jmax 10 --json"));
+  ASSERT_EQ(p2p.status, 0) << p2p.err;
+  EXPECT_EQ(nlohmann::json::parse(p2p.out)["phases"].size(), 7u);
+}
+
 TEST(PlanCommandTest, HelpExitsZero) {
   auto r = run_command(plan("--help"));
   EXPECT_EQ(r.status, 0);
