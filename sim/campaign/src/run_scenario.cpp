@@ -707,6 +707,9 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
   attrs.timestep = s.timestep;
   attrs.mujoco_version = mj_versionString();
   attrs.trajsim_version = kTrajsimVersion;
+  attrs.joint_names = robot->joint_names();
+  for (const auto& j : robot->joints()) attrs.joint_units.emplace_back(j.type == JointType::prismatic ? "m" : "rad");
+  attrs.move_duration = traj->duration();
   H5RecorderOptions h5_options;
   h5_options.deflate_level = options.h5_deflate_level;
   auto recorder = H5Recorder::create((fs::path(out_dir) / "run.h5").string(), attrs, robot->dof(), robot->dof(),

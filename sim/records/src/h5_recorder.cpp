@@ -151,6 +151,18 @@ bool write_string_attribute(hid_t object, const char* name, const std::string& v
   return attr.valid() && ok(H5Awrite(attr.get(), type.get(), &text));
 }
 
+// a 1-D array of UTF-8 strings (h5py reads it as an array of str)
+bool write_strings_attribute(hid_t object, const char* name, const std::vector<std::string>& values) {
+  Handle type = utf8_string_type();
+  const hsize_t n = values.size();
+  Handle sp(H5Screate_simple(1, &n, nullptr), H5Sclose);
+  if (!type.valid() || !sp.valid()) return false;
+  Handle attr(H5Acreate2(object, name, type.get(), sp.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  std::vector<const char*> texts;
+  for (const auto& v : values) texts.push_back(v.c_str());
+  return attr.valid() && ok(H5Awrite(attr.get(), type.get(), texts.data()));
+}
+
 bool write_double_attribute(hid_t object, const char* name, double value) {
   Handle sp = scalar_space();
   if (!sp.valid()) return false;
@@ -327,6 +339,13 @@ Result<std::unique_ptr<H5Recorder>> H5Recorder::create(const std::string& final_
                                                        int joints, int actuators, const H5RecorderOptions& options) {
   if (joints < 1) return in_context(final_path, invalid("joints", joints, "must be at least 1"));
   if (actuators < 1) return in_context(final_path, invalid("actuators", actuators, "must be at least 1"));
+  for (const auto& [name, values] :
+       {std::pair{"joint_names", &attrs.joint_names}, {"joint_units", &attrs.joint_units}}) {
+    if (!values->empty() && values->size() != static_cast<std::size_t>(joints)) {
+      return in_context(final_path, Error{std::string(name) + ": " + std::to_string(values->size()) + " entries for " +
+                                          std::to_string(joints) + " joints"});
+    }
+  }
   if (options.deflate_level < 0 || options.deflate_level > 9) {
     return in_context(final_path, invalid("deflate_level", options.deflate_level, "must be 0 (off) to 9"));
   }
@@ -369,6 +388,15 @@ Result<std::unique_ptr<H5Recorder>> H5Recorder::create(const std::string& final_
   }
   if (!write_double_attribute(file, "timestep", attrs.timestep)) {
     return h5_error(final_path, "cannot write attribute timestep");
+  }
+  for (const auto& [name, values] :
+       {std::pair{"joint_names", &attrs.joint_names}, {"joint_units", &attrs.joint_units}}) {
+    if (!values->empty() && !write_strings_attribute(file, name, *values)) {
+      return h5_error(final_path, std::string("cannot write attribute ") + name);
+    }
+  }
+  if (attrs.move_duration && !write_double_attribute(file, "move_duration", *attrs.move_duration)) {
+    return h5_error(final_path, "cannot write attribute move_duration");
   }
 
   // groups, without timestamps
@@ -519,6 +547,31 @@ Result<std::string> read_string_attribute(hid_t object, const char* name, const 
   return value;
 }
 
+// a 1-D array of variable-length strings (joint_names, joint_units)
+Result<std::vector<std::string>> read_strings_attribute(hid_t object, const char* name, const std::string& where) {
+  Handle attr(H5Aopen(object, name, H5P_DEFAULT), H5Aclose);
+  Handle type(attr.valid() ? H5Aget_type(attr.get()) : H5I_INVALID_HID, H5Tclose);
+  Handle sp(attr.valid() ? H5Aget_space(attr.get()) : H5I_INVALID_HID, H5Sclose);
+  if (!type.valid() || !sp.valid()) return h5_error(where, std::string("cannot read attribute '") + name + "'");
+  if (H5Tget_class(type.get()) != H5T_STRING || H5Tis_variable_str(type.get()) <= 0 ||
+      H5Sget_simple_extent_ndims(sp.get()) != 1) {
+    return Error{where + ": attribute '" + name + "' is not a list of strings"};
+  }
+  const auto n = static_cast<std::size_t>(H5Sget_simple_extent_npoints(sp.get()));
+  Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
+  std::vector<char*> texts(n, nullptr);
+  if (!mem.valid() || !ok(H5Tset_size(mem.get(), H5T_VARIABLE)) || !ok(H5Tset_cset(mem.get(), H5T_CSET_UTF8)) ||
+      !ok(H5Aread(attr.get(), mem.get(), texts.data()))) {
+    return h5_error(where, std::string("cannot read attribute '") + name + "'");
+  }
+  std::vector<std::string> out;
+  for (char* t : texts) {
+    out.emplace_back(t != nullptr ? t : "");
+    H5free_memory(t);
+  }
+  return out;
+}
+
 Result<double> read_double_attribute(hid_t object, const char* name, const std::string& where) {
   if (H5Aexists(object, name) <= 0) return Error{where + ": missing attribute '" + name + "'"};
   Handle attr(H5Aopen(object, name, H5P_DEFAULT), H5Aclose);
@@ -617,6 +670,19 @@ Result<RunData> read_run_h5(const std::string& path) {
   auto timestep = read_double_attribute(f, "timestep", path);
   if (!timestep) return timestep.error();
   d.attributes.timestep = *timestep;
+  // (files before them have neither)
+  for (const auto& [name, values] :
+       {std::pair{"joint_names", &d.attributes.joint_names}, {"joint_units", &d.attributes.joint_units}}) {
+    if (H5Aexists(f, name) <= 0) continue;
+    auto v = read_strings_attribute(f, name, path);
+    if (!v) return v.error();
+    *values = std::move(v).value();
+  }
+  if (H5Aexists(f, "move_duration") > 0) {
+    auto move = read_double_attribute(f, "move_duration", path);
+    if (!move) return move.error();
+    d.attributes.move_duration = *move;
+  }
 
   // datasets
   Table<double>* tables[kChannels] = {nullptr, &d.q_ref,  &d.qd_ref,   &d.qdd_ref, &d.qddd_ref, &d.q,

@@ -59,6 +59,12 @@ TEST(RunScenarioTest, WritesRunAndSummaryThatAgree) {
   EXPECT_EQ(run->attributes.profile, "quintic");
   EXPECT_EQ(run->attributes.controller, "pd");
   EXPECT_EQ(run->attributes.scenario, ur5_short().text);
+  EXPECT_EQ(run->attributes.joint_names,
+            (std::vector<std::string>{"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint",
+                                      "wrist_2_joint", "wrist_3_joint"}));
+  EXPECT_EQ(run->attributes.joint_units, std::vector<std::string>(6, "rad"));
+  ASSERT_TRUE(run->attributes.move_duration);
+  EXPECT_EQ(*run->attributes.move_duration, T);
   // the summary's max tracking error is the max over the recorded move samples
   double max0 = 0;
   for (size_t k = 0; k < run->rows(); ++k) {

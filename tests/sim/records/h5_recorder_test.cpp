@@ -119,6 +119,17 @@ RunAttributes test_attributes() {
   return a;
 }
 
+// test_attributes() with the joint columns named (files before them had none)
+RunAttributes named_attributes(std::size_t joints) {
+  RunAttributes a = test_attributes();
+  for (std::size_t i = 0; i < joints; ++i) {
+    a.joint_names.push_back("jöint_" + std::to_string(i));
+    a.joint_units.emplace_back(i == 2 ? "m" : "rad");
+  }
+  a.move_duration = 1.25;
+  return a;
+}
+
 // bit-exact equality of two arrays (NaN equals itself, -0 differs from +0)
 template <class T>
 ::testing::AssertionResult same_bits(const std::vector<T>& got, const std::vector<T>& want) {
@@ -183,6 +194,23 @@ class H5RecorderTest : public ::testing::Test {
 };
 
 // ---------------------------------------------------------------- round trip
+
+TEST_F(H5RecorderTest, JointNamesUnitsAndTheMoveDurationRoundTrip) {
+  // a UTF-8 name among them; absent in test_attributes() (an older file): read as empty/unset
+  const Synthetic want;
+  record("named.h5", want, named_attributes(kJoints));
+  const RunData got = read_or_fail("named.h5");
+  EXPECT_EQ(got.attributes, named_attributes(kJoints));
+  EXPECT_EQ(got.attributes.joint_units[2], "m");
+  record("plain.h5", want);
+  const RunData plain = read_or_fail("plain.h5");
+  EXPECT_TRUE(plain.attributes.joint_names.empty());
+  EXPECT_FALSE(plain.attributes.move_duration);
+  // a name per joint column, or none
+  auto bad = H5Recorder::create(path("bad.h5"), named_attributes(kJoints - 1), kJoints, kActuators);
+  ASSERT_FALSE(bad);
+  EXPECT_EQ(bad.error().message, path("bad.h5") + ": joint_names: 5 entries for 6 joints");
+}
 
 TEST_F(H5RecorderTest, RoundTripsEveryDatasetBitExact) {
   const Synthetic want;

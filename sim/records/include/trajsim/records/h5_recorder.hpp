@@ -18,8 +18,9 @@
 //
 // Each dataset carries string attributes "units" (as above) and "description".
 // Root attributes (see RunAttributes): scenario, profile, controller, gains,
-// mujoco_version, trajsim_version (UTF-8 variable-length strings) and
-// timestep (float64, [s]).
+// mujoco_version, trajsim_version (UTF-8 variable-length strings), timestep
+// (float64, [s]), and when given joint_names, joint_units (1-D arrays of UTF-8
+// strings, one per joint column: "rad" or "m") and move_duration (float64, [s]).
 //
 // Datasets are chunked kH5ChunkRows rows at a time and extendible (maximum
 // rows unlimited); compression is optional (H5RecorderOptions). The file uses
@@ -53,6 +54,12 @@ struct RunAttributes {
   double timestep = 0;          //!< physics time step [s]
   std::string mujoco_version;   //!< e.g. mj_versionString()
   std::string trajsim_version;  //!< version of the trajsim that wrote the file
+  /// The controlled joints' names, in column order (a 1-D array of UTF-8 strings), and each
+  /// joint's position unit, "rad" (revolute) or "m" (prismatic): the unit of its column in
+  /// every joint dataset (velocity: per s, ...). Empty in files written before them.
+  std::vector<std::string> joint_names, joint_units;
+  /// The move's duration T [s] (the rows after it are the hold window); unset in older files.
+  std::optional<double> move_duration;
 
   bool operator==(const RunAttributes&) const = default;
 };
