@@ -216,7 +216,7 @@ Result<JointTrajectory> plan_scurve_via(const ViaStates& via, const std::vector<
   for (size_t k = 0; k + 1 < n; ++k) {
     for (size_t i = 0; i < joints; ++i) {
       AxisRequest& r = requests[i];
-      // a velocity or acceleration within 1e-9 of its limit's scale is the rounding noise of a
+      // a velocity or acceleration of at most 1e-9 times its limit is the rounding noise of a
       // joint at rest (the Omega's wrists carry 1e-11 rad/s from the optimizer) and is taken as 0:
       // such states are below what the fits resolve (scurve_general.hpp)
       auto quiet = [](double x, const std::optional<double>& limit) {

@@ -56,9 +56,9 @@ ViaStates via_states(const JointTrajectory& traj, const std::vector<double>& tim
 /// given velocity and acceleration; between them it is what the time-optimal segments make
 /// of it. What MoveIt's Ruckig smoothing does with a time-parameterized trajectory's waypoints.
 /// Each segment takes no longer than any motion between the same states within the same
-/// limits (e.g. the trajectory the states came from). A via velocity or acceleration within
-/// 1e-9 of its limit is taken as 0 (a joint at rest, rounded). Errors name the segment and the
-/// joint.
+/// limits (e.g. the trajectory the states came from). A via velocity or acceleration of at most
+/// 1e-9 times its limit in magnitude is taken as 0 (a joint at rest, rounded). Errors name the
+/// segment and the joint.
 /// With `times` set, it receives the time of each via point on the result [s].
 Result<JointTrajectory> plan_scurve_via(const ViaStates& via, const std::vector<Limits>& limits,
                                         std::vector<double>* times = nullptr);
