@@ -102,41 +102,41 @@ Result<StoppedTrajectory> stop_at(const JointTrajectory& traj, double time, cons
     return Error{std::to_string(limits.size()) + " axes' limits for a " + std::to_string(traj.size()) +
                  "-axis trajectory"};
   }
-  StoppedTrajectory out{traj, time, 0, {}, {}};
+  // each axis: the original up to `time` (the segment it falls in cut there), its brake from
+  // the state there, and the position it rests at
+  double stop_time = 0;
+  std::vector<double> axis_time, axis_distance;
   std::vector<std::vector<Segment>> axes(traj.size());
-  std::vector<AxisBrake> brakes(traj.size());
+  std::vector<State> rest(traj.size());
   for (size_t i = 0; i < traj.size(); ++i) {
-    // the original up to `time`: the segment it falls in cut there
     for (const Segment& seg : traj.axis(i).segments()) {
       if (!(seg.start < time)) break;
       axes[i].push_back(seg);
       axes[i].back().duration = std::min(seg.duration, time - seg.start);
     }
     const Segment& last = axes[i].back();
-    const State at = last.eval(last.duration);
-    auto b = brake_to_rest(at, limits[i], brake);
+    rest[i] = last.eval(last.duration);
+    auto b = brake_to_rest(rest[i], limits[i], brake);
     if (!b) return Error{"axis " + std::to_string(i) + ": " + b.error().message};
-    out.stop_time = std::max(out.stop_time, b->duration);
-    out.axis_time.push_back(b->duration);
-    out.axis_distance.push_back(b->distance);
-    brakes[i] = std::move(b).value();
-  }
-  std::vector<Profile> profiles;
-  for (size_t i = 0; i < traj.size(); ++i) {
-    const Segment& last = axes[i].back();
-    State rest = last.eval(last.duration);
-    for (Segment seg : brakes[i].phases) {
+    for (Segment seg : b->phases) {
       seg.start += time;
       axes[i].push_back(seg);
     }
-    if (!brakes[i].phases.empty()) rest = brakes[i].phases.back().eval(brakes[i].phases.back().duration);
-    rest.v = rest.a = rest.j = 0;  // at rest: the brake's end, exactly
-    const double held = out.stop_time - brakes[i].duration;
-    if (held > 0) axes[i].push_back(Segment::from_state("stopped", time + brakes[i].duration, held, rest));
+    if (!b->phases.empty()) rest[i] = b->phases.back().eval(b->phases.back().duration);
+    rest[i].v = rest[i].a = rest[i].j = 0;  // at rest: the brake's end, exactly
+    stop_time = std::max(stop_time, b->duration);
+    axis_time.push_back(b->duration);
+    axis_distance.push_back(b->distance);
+  }
+  // every axis held at rest until the slowest has stopped
+  std::vector<Profile> profiles;
+  for (size_t i = 0; i < traj.size(); ++i) {
+    const double held = stop_time - axis_time[i];
+    if (held > 0) axes[i].push_back(Segment::from_state("stopped", time + axis_time[i], held, rest[i]));
     profiles.emplace_back(std::move(axes[i]), AfterEnd::rest);
   }
-  out.trajectory = JointTrajectory(std::move(profiles));
-  return out;
+  return StoppedTrajectory{JointTrajectory(std::move(profiles)), time, stop_time, std::move(axis_time),
+                           std::move(axis_distance)};
 }
 
 }  // namespace trajsim::planners

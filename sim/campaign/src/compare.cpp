@@ -22,10 +22,10 @@ bool has_path(const Comparison& c) {
   return std::any_of(c.rows.begin(), c.rows.end(), [](const ComparisonRow& r) { return r.summary.path.has_value(); });
 }
 
-bool has_stop(const Comparison& c) {
-  return std::any_of(c.rows.begin(), c.rows.end(),
-                     [](const ComparisonRow& r) { return r.summary.disturbances && r.summary.disturbances->stop; });
-}
+// the row's run was stopped part-way (disturbances.stop)
+bool stopped(const ComparisonRow& r) { return r.summary.disturbances && r.summary.disturbances->stop; }
+
+bool has_stop(const Comparison& c) { return std::any_of(c.rows.begin(), c.rows.end(), stopped); }
 
 const ComparisonRow* row_of(const Comparison& c, const std::string& profile) {
   for (const auto& r : c.rows) {
@@ -113,8 +113,7 @@ std::string comparison_csv(const Comparison& c) {
     os << s.profile << ',' << (s.ok ? "true" : "false") << csv_fields(result_tables::csv, s)
        << (has_path(c) ? csv_fields(result_tables::csv_path, s) : "");
     if (stop) {
-      os << ',' << (s.disturbances && s.disturbances->stop ? s.disturbances->stop->brake : "")
-         << csv_fields(result_tables::csv_stop, s);
+      os << ',' << (stopped(r) ? s.disturbances->stop->brake : "") << csv_fields(result_tables::csv_stop, s);
     }
     os << '\n';
   }
@@ -158,12 +157,9 @@ static void append_vibration_markdown(std::ostringstream& os, const Comparison& 
 static void append_stop_markdown(std::ostringstream& os, const Comparison& c) {
   if (!has_stop(c)) return;
   const auto& columns = result_tables::stop_markdown;
-  const DisturbanceSummary::Stop* first = nullptr;
-  for (const auto& r : c.rows) {
-    if (r.summary.disturbances && r.summary.disturbances->stop) first = &*r.summary.disturbances->stop;
-    if (first) break;
-  }
-  os << "\n## Stop\n\nAt t = " << format_value("%.4g", first->time)
+  const DisturbanceSummary::Stop& first =
+      *std::find_if(c.rows.begin(), c.rows.end(), stopped)->summary.disturbances->stop;
+  os << "\n## Stop\n\nAt t = " << format_value("%.4g", first.time)
      << " s every joint's reference brakes to rest from its state then, time-optimally within amax: jerk_limited "
         "also within jmax, acceleration_limited with the acceleration stepped (an unbounded jerk). The move ends "
         "when the last joint is at rest; settling and the ring-down are measured from there, against the rest "
@@ -172,8 +168,7 @@ static void append_stop_markdown(std::ostringstream& os, const Comparison& c) {
      << "|---|---|" << markdown_rule(columns) << "\n";
   for (const auto& r : c.rows) {
     const auto& s = r.summary;
-    const bool stopped = s.disturbances && s.disturbances->stop;
-    os << "| " << s.profile << (s.ok ? "" : " (FAILED)") << " | " << (stopped ? s.disturbances->stop->brake : "—")
+    os << "| " << s.profile << (s.ok ? "" : " (FAILED)") << " | " << (stopped(r) ? s.disturbances->stop->brake : "—")
        << " |" << markdown_fields(columns, s) << "\n";
   }
   os << "\nTool stopping distance: the reference tool's straight line from the stop's start to rest.\n";

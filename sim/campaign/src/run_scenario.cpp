@@ -245,8 +245,6 @@ Result<StoppedReference> stop_reference(const Scenario& s, const Robot& robot, c
   for (int i = 0; i < robot.dof(); ++i) {
     at[i] = traj.axis(i).at(spec.time).q;
     rest[i] = stopped->trajectory.axis(i).end_state().q;
-  }
-  for (int i = 0; i < robot.dof(); ++i) {
     const auto& joint = robot.joints()[i];
     if (rest[i] < joint.lower || rest[i] > joint.upper) {
       return Error{key + ": " + profile + " stopped at " + format_number(spec.time) + " s comes to rest with joint " +
@@ -402,12 +400,12 @@ Result<PathPlan> plan_path(const Scenario& s, const Robot& robot, const std::str
 
   // the times: the bspline5 optimum under the limits
   const planners::TimeJerkWeights weights{s.profile.weight_time, s.profile.weight_jerk};
-  auto optimum = planners::optimize_bspline5(joints, scenario_limits(s, robot), weights);
+  const auto limits = scenario_limits(s, robot);
+  auto optimum = planners::optimize_bspline5(joints, limits, weights);
   if (!optimum) return Error{where(s, "profile") + ": profile (bspline5 optimizer): " + optimum.error().message};
   if (s.profile.jerk_objective == "max") {
     // the paper's comparison: at the integral optimum's execution time, the least maximum jerk
-    auto least = planners::optimize_bspline5_max_jerk(joints, scenario_limits(s, robot), optimum->execution_time, {},
-                                                      optimum->intervals);
+    auto least = planners::optimize_bspline5_max_jerk(joints, limits, optimum->execution_time, {}, optimum->intervals);
     if (!least) return Error{where(s, "profile") + ": profile (bspline5 max-jerk optimizer): " + least.error().message};
     optimum = std::move(least);
   }
@@ -426,8 +424,7 @@ Result<PathPlan> plan_path(const Scenario& s, const Robot& robot, const std::str
     }
     case planners::PathFamily::scurve: {
       // the via states (q, v, a) of the bspline5 optimum, the time-optimal S-curve between them
-      auto t = planners::plan_scurve_via(planners::via_states(optimum->trajectory, optimum->times),
-                                         scenario_limits(s, robot), &via_times);
+      auto t = planners::plan_scurve_via(planners::via_states(optimum->trajectory, optimum->times), limits, &via_times);
       if (!t) return Error{where(s, "profile") + ": profile (scurve through the via points): " + t.error().message};
       traj = std::move(t).value();
       break;
