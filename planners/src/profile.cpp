@@ -107,17 +107,16 @@ Segment Segment::from_state(const char* name, double start, double duration, con
   return seg;
 }
 
-Profile::Profile(std::vector<Segment> segments, AfterEnd after) : segments_(std::move(segments)), after_(after) {
-  if (segments_.empty()) throw std::logic_error("Profile: no segments");
-  duration_ = segments_.back().start + segments_.back().duration;
-  cubic_ = std::all_of(segments_.begin(), segments_.end(),
-                       [](const Segment& s) { return s.c[4] == 0 && s.c[5] == 0 && s.c[6] == 0 && s.c[7] == 0; });
-}
-
 Profile::Profile(std::vector<Segment> segments, AfterEnd after, CubicSegments)
     : segments_(std::move(segments)), after_(after), cubic_(true) {
   if (segments_.empty()) throw std::logic_error("Profile: no segments");
   duration_ = segments_.back().start + segments_.back().duration;
+}
+
+Profile::Profile(std::vector<Segment> segments, AfterEnd after) : Profile(std::move(segments), after, CubicSegments{}) {
+  // not taken on trust: looked for
+  cubic_ = std::all_of(segments_.begin(), segments_.end(),
+                       [](const Segment& s) { return s.c[4] == 0 && s.c[5] == 0 && s.c[6] == 0 && s.c[7] == 0; });
 }
 
 State Profile::start_state() const {
