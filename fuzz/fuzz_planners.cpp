@@ -10,7 +10,9 @@
 //     polynomials when no duration was imposed (they then pick the shortest within them);
 //     a trapezoid or S-curve starting beyond its limits begins with brake phases, after
 //     which it stays within the limits or within the state the brake left (never beyond);
-//   - the S-curve also meets a0 and af (it plans between arbitrary states).
+//   - the S-curve also meets a0 and af (it plans between arbitrary states), and keeps
+//     asymmetric limits (vmin, amin) on both sides when they are given.
+// (The other families refuse vmin and amin.)
 // A violation aborts with the request printed, so libFuzzer keeps the input.
 #include <algorithm>
 #include <cmath>
@@ -48,16 +50,34 @@ class Bytes {
 [[noreturn]] void violated(const char* what, Family f, const AxisRequest& r, double got, double want) {
   std::fprintf(stderr,
                "%s: %s got %.17g want %.17g\n  q0 %.17g qf %.17g v0 %.17g vf %.17g a0 %.17g af %.17g duration %s%.17g"
-               " vmax %s%.17g amax %s%.17g jmax %s%.17g\n",
+               " vmax %s%.17g amax %s%.17g jmax %s%.17g vmin %s%.17g amin %s%.17g\n",
                name(f), what, got, want, r.q0, r.qf, r.v0, r.vf, r.a0, r.af, r.duration ? "" : "(unset) ",
                r.duration.value_or(0), r.limits.vmax ? "" : "(unset) ", r.limits.vmax.value_or(0),
                r.limits.amax ? "" : "(unset) ", r.limits.amax.value_or(0), r.limits.jmax ? "" : "(unset) ",
-               r.limits.jmax.value_or(0));
+               r.limits.jmax.value_or(0), r.limits.vmin ? "" : "(unset) ", r.limits.vmin.value_or(0),
+               r.limits.amin ? "" : "(unset) ", r.limits.amin.value_or(0));
   std::abort();
 }
 
 void near(const char* what, Family f, const AxisRequest& r, double got, double want, double scale) {
   if (!(std::abs(got - want) <= 1e-6 * scale)) violated(what, f, r, got, want);
+}
+
+// the signed range of v (order 1) or a (order 2) over a segment of degree <= 3: the ends
+// and, for v, the vertex where a crosses zero
+void signed_range(const Segment& s, int order, double& lo, double& hi) {
+  const State a = s.eval_cubic(0), b = s.eval_cubic(s.duration);
+  const double x0 = order == 1 ? a.v : a.a, x1 = order == 1 ? b.v : b.a;
+  lo = std::min({lo, x0, x1});
+  hi = std::max({hi, x0, x1});
+  if (order == 1 && s.c[3] != 0) {
+    const double tau = -s.c[2] / (3 * s.c[3]);  // a(tau) = 2 c2 + 6 c3 tau = 0
+    if (tau > 0 && tau < s.duration) {
+      const double v = s.eval_cubic(tau).v;
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  }
 }
 
 }  // namespace
@@ -77,6 +97,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (flags & 16) r.limits.vmax = in.number();
   if (flags & 32) r.limits.amax = in.number();
   if (flags & 64) r.limits.jmax = in.number();
+  if (flags & 128) {
+    r.limits.vmin = in.number();
+    r.limits.amin = in.number();
+  }
 
   const auto p = plan(f, r);
   if (!p) return 0;  // refused: the error says why (not checked here)
@@ -136,9 +160,38 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const auto within = [&](const char* what, double peak, const std::optional<double>& limit, double left) {
       if (limit && !(peak <= std::max(*limit, left) * (1 + 1e-6))) violated(what, f, r, peak, *limit);
     };
-    within("peak velocity", after.velocity, r.limits.vmax, first > 0 ? std::abs(braked.v) : 0.0);
-    within("peak acceleration", after.acceleration, r.limits.amax, first > 0 ? std::abs(braked.a) : 0.0);
+    // (magnitudes: with asymmetric limits the larger side; each side is checked below)
+    auto larger = [](const std::optional<double>& hi, const std::optional<double>& lo) {
+      return hi && lo ? std::optional<double>(std::max(*hi, -*lo)) : hi;
+    };
+    within("peak velocity", after.velocity, larger(r.limits.vmax, r.limits.vmin), first > 0 ? std::abs(braked.v) : 0.0);
+    within("peak acceleration", after.acceleration, larger(r.limits.amax, r.limits.amin),
+           first > 0 ? std::abs(braked.a) : 0.0);
     if (f != Family::trapezoidal) within("peak jerk", pk.jerk, r.limits.jmax, 0.0);
+    if (f == Family::scurve && (r.limits.vmin || r.limits.amin)) {
+      // asymmetric limits, each side on its own (beyond one only where the brake left it)
+      double vlo = INFINITY, vhi = -INFINITY, alo = INFINITY, ahi = -INFINITY;
+      for (size_t i = first; i < segs.size(); ++i) {
+        if (segs[i].duration == 0 && T > 0) continue;
+        signed_range(segs[i], 1, vlo, vhi);
+        signed_range(segs[i], 2, alo, ahi);
+      }
+      const double vmin = r.limits.vmin.value_or(-*r.limits.vmax), amin = r.limits.amin.value_or(-*r.limits.amax);
+      const double vs_ = std::max(*r.limits.vmax, -vmin), as_ = std::max(*r.limits.amax, -amin);
+      const bool braked_ = first > 0;
+      if (!(vhi <= std::max(*r.limits.vmax, braked_ ? braked.v : -INFINITY) + 1e-6 * vs_)) {
+        violated("velocity above vmax", f, r, vhi, *r.limits.vmax);
+      }
+      if (!(vlo >= std::min(vmin, braked_ ? braked.v : INFINITY) - 1e-6 * vs_)) {
+        violated("velocity below vmin", f, r, vlo, vmin);
+      }
+      if (!(ahi <= std::max(*r.limits.amax, braked_ ? braked.a : -INFINITY) + 1e-6 * as_)) {
+        violated("acceleration above amax", f, r, ahi, *r.limits.amax);
+      }
+      if (!(alo >= std::min(amin, braked_ ? braked.a : INFINITY) - 1e-6 * as_)) {
+        violated("acceleration below amin", f, r, alo, amin);
+      }
+    }
   }
   return 0;
 }

@@ -31,6 +31,10 @@ std::optional<Error> check_request(int degree, const AxisRequest& r) {
   }
   // conditions the degree cannot honour must not be silently dropped
   const std::string name = family_name(degree);
+  if (r.limits.vmin || r.limits.amin) {
+    return invalid(r.limits.vmin ? "vmin" : "amin", r.limits.vmin ? *r.limits.vmin : *r.limits.amin,
+                   "asymmetric limits are taken by the scurve profile only, not by the " + name + " polynomial");
+  }
   if (degree < 5 && (r.a0 != 0 || r.af != 0)) {
     return invalid(r.a0 != 0 ? "a0" : "af", r.a0 != 0 ? r.a0 : r.af,
                    "the " + name + " polynomial cannot match an acceleration (use quintic or septic)");

@@ -24,7 +24,7 @@ std::optional<Error> validation_error(const AxisRequest& r) {
   // loops below find and name the bad field
   if (supported(r.q0) && supported(r.qf) && supported(r.v0) && supported(r.vf) && supported(r.a0) && supported(r.af) &&
       supported(r.j0) && supported(r.jf) && supported_positive(r.duration) && supported_positive(r.limits.vmax) &&
-      supported_positive(r.limits.amax) && supported_positive(r.limits.jmax)) {
+      supported_positive(r.limits.amax) && supported_positive(r.limits.jmax) && !r.limits.vmin && !r.limits.amin) {
     return std::nullopt;
   }
   const std::pair<const char*, double> values[] = {{"q0", r.q0}, {"qf", r.qf}, {"v0", r.v0}, {"vf", r.vf},
@@ -41,6 +41,15 @@ std::optional<Error> validation_error(const AxisRequest& r) {
     }
     if (x->has_value() && !supported(**x)) return invalid(name, **x, "must be between 1e-15 and 1e15");
   }
+  const std::pair<const char*, const std::optional<double>*> minima[] = {{"vmin", &r.limits.vmin},
+                                                                         {"amin", &r.limits.amin}};
+  for (const auto& [name, x] : minima) {
+    if (x->has_value() && !(std::isfinite(**x) && **x < 0))
+      return invalid(name, **x, "must be a negative finite number");
+    if (x->has_value() && !supported(**x)) return invalid(name, **x, "must be between -1e15 and -1e-15");
+  }
+  if (r.limits.vmin && !r.limits.vmax) return invalid("vmin", *r.limits.vmin, "needs vmax (the upper limit) too");
+  if (r.limits.amin && !r.limits.amax) return invalid("amin", *r.limits.amin, "needs amax (the upper limit) too");
   return std::nullopt;
 }
 

@@ -42,9 +42,11 @@ constexpr double kRoundTol = 1e-12;
 
 // the three limits the S-curve needs, all present and positive
 struct JerkLimits {
-  double v = 0;  // vmax, per [s]
-  double a = 0;  // amax, per [s^2]
-  double j = 0;  // jmax, per [s^3]
+  double v = 0;     // vmax, per [s]
+  double a = 0;     // amax, per [s^2]
+  double j = 0;     // jmax, per [s^3]
+  double vmin = 0;  // lower limits (negative); 0: -vmax, -amax
+  double amin = 0;
 };
 
 // phase lengths of a symmetric rest-to-rest S-curve, and its cruise velocity (magnitudes)
@@ -72,10 +74,12 @@ double total(const Timing& t) {
 Result<JerkLimits> check_request(const AxisRequest& request, bool& rest) {
   if (auto e = validation_error(request)) return *e;
   const AxisRequest& r = request;
-  rest = r.v0 == 0 && r.a0 == 0 && r.vf == 0 && r.af == 0;
+  // (asymmetric limits: the closed forms of this file are symmetric, scurve_general takes them)
+  rest = r.v0 == 0 && r.a0 == 0 && r.vf == 0 && r.af == 0 && !r.limits.vmin && !r.limits.amin;
   // the common case in one pass of comparisons; the loops below name what is wrong
   if (r.limits.vmax && r.limits.amax && r.limits.jmax && r.j0 == 0 && r.jf == 0 && std::isfinite(r.qf - r.q0)) {
-    return JerkLimits{*r.limits.vmax, *r.limits.amax, *r.limits.jmax};
+    return JerkLimits{*r.limits.vmax, *r.limits.amax, *r.limits.jmax, r.limits.vmin.value_or(0),
+                      r.limits.amin.value_or(0)};
   }
   const std::pair<const char*, const std::optional<double>*> limits[] = {
       {"vmax", &r.limits.vmax}, {"amax", &r.limits.amax}, {"jmax", &r.limits.jmax}};
@@ -89,11 +93,12 @@ Result<JerkLimits> check_request(const AxisRequest& request, bool& rest) {
   if (!std::isfinite(r.qf - r.q0)) {
     return invalid("qf", r.qf, "too far from q0 = " + format_number(r.q0) + " (the move length overflows)");
   }
-  return JerkLimits{*r.limits.vmax, *r.limits.amax, *r.limits.jmax};
+  return JerkLimits{*r.limits.vmax, *r.limits.amax, *r.limits.jmax, r.limits.vmin.value_or(0),
+                    r.limits.amin.value_or(0)};
 }
 
 StateMove state_move(const AxisRequest& r) { return {r.q0, r.v0, r.a0, r.qf, r.vf, r.af}; }
-KinematicLimits kinematic_limits(const JerkLimits& l) { return {l.v, l.a, l.j}; }
+KinematicLimits kinematic_limits(const JerkLimits& l) { return {l.v, l.a, l.j, l.vmin, l.amin}; }
 
 // the fastest ramp from rest to cruise velocity w and back to zero acceleration; tc left 0
 Timing ramp_to(double w, const JerkLimits& l) {
@@ -350,7 +355,8 @@ std::optional<std::vector<Profile>> plan_scurve_synchronized(const std::vector<A
   for (size_t i = 0; i < axes.size(); ++i) {
     AxisRequest r = axes[i];
     r.duration = timing.duration;
-    const JerkLimits l{*r.limits.vmax, *r.limits.amax, *r.limits.jmax};
+    const JerkLimits l{*r.limits.vmax, *r.limits.amax, *r.limits.jmax, r.limits.vmin.value_or(0),
+                       r.limits.amin.value_or(0)};
     auto p = is_rest(i) ? plan_checked(r, l, best[i]) : plan_general(r, l, plans[plan_of[i]], r.duration);
     if (!p) return std::nullopt;
     profiles.push_back(std::move(p).value());

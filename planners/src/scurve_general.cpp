@@ -46,7 +46,10 @@ std::string request_text(const StateMove& m, const KinematicLimits& l) {
                          {"af", m.af},
                          {"vmax", l.vmax},
                          {"amax", l.amax},
-                         {"jmax", l.jmax}}) {
+                         {"jmax", l.jmax},
+                         {"vmin", l.vmin},
+                         {"amin", l.amin}}) {
+    if (v == 0 && name[1] == 'm') continue;  // vmin, amin unset
     t += (t.empty() ? "" : " ");
     t += name;
     t += " ";
@@ -60,7 +63,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Tolerances of the normalized solver (units amax = jmax = 1):
 // a phase length this far below zero is rounding, taken as zero; relative to the profile's scale
 constexpr double kNegativeTime = 1e-12;
-// limits: |a| <= 1 + kLimitTol, |v| <= V (1 + kLimitTol); rounding of the closed forms only
+// limits: a and v within their limits times 1 + kLimitTol; rounding of the closed forms only
 constexpr double kLimitTol = 1e-12;
 // end state: residual relative to the move's scale (a wrong root misses by far more)
 constexpr double kEndTol = 1e-9;
@@ -72,12 +75,15 @@ constexpr double kSameDuration = 1e-10;
 const char* const kJerkNames[7] = {"acc-jerk-in", "acc-const", "acc-jerk-out", "cruise",
                                    "dec-jerk-in", "dec-const", "dec-jerk-out"};
 
-// the normalized problem (after the brake): start (v0, a0), target (vf, af), distance pd
+// the normalized problem (after the brake): start (v0, a0), target (vf, af), distance pd,
+// limits -Vd <= v <= Vu and -Ad <= a <= Au (all four positive; Au = 1 as given, the
+// mirror image swaps them)
 struct Norm {
-  double v0 = 0, a0 = 0, vf = 0, af = 0, pd = 0, V = 0;
+  double v0 = 0, a0 = 0, vf = 0, af = 0, pd = 0;
+  double Vu = 0, Vd = 0, Au = 1, Ad = 1;
 };
 
-Norm mirrored(const Norm& n) { return {-n.v0, -n.a0, -n.vf, -n.af, -n.pd, n.V}; }
+Norm mirrored(const Norm& n) { return {-n.v0, -n.a0, -n.vf, -n.af, -n.pd, n.Vd, n.Vu, n.Ad, n.Au}; }
 
 // seven phases of the normalized profile: lengths and jerks (+-1 or 0)
 // (no default member initializers: every use writes all fourteen before reading, and the
@@ -88,10 +94,11 @@ struct Seven {
   double total;
 };
 
-// velocity change from (v, a) to (w, b) in the least time under |a| <= 1, |j| <= 1: jerk
-// +1, 0 (at a = 1), -1 up to a peak p = sqrt(w - v + (a^2 + b^2)/2) >= max(a, b), or the
-// mirror image down to a valley; the faster of the two valid ones. Writes three phases.
-bool velocity_change(double v, double a, double w, double b, double* t, double* j) {
+// velocity change from (v, a) to (w, b) in the least time under -Ad <= a <= Au, |j| <= 1:
+// jerk +1, 0 (at a = Au), -1 up to a peak p = sqrt(w - v + (a^2 + b^2)/2) >= max(a, b), or
+// the mirror image down to a valley (at most Ad deep); the faster of the two valid ones.
+// Writes three phases.
+bool velocity_change(const Norm& n, double v, double a, double w, double b, double* t, double* j) {
   const double dv = w - v, s2 = 0.5 * (a * a + b * b);
   double best = kInf;
   for (int sign : {1, -1}) {
@@ -101,15 +108,16 @@ bool velocity_change(double v, double a, double w, double b, double* t, double* 
     const double as = sign * a, bs = sign * b;  // start and end acceleration, oriented
     // (rounding only: a pattern just outside its range would miss w by the square of the gap)
     if (p < std::max(as, bs) - 1e-14 * (p + std::abs(as) + std::abs(bs))) continue;
+    const double L = sign > 0 ? n.Au : n.Ad;  // the plateau's limit in this orientation
     double t1, t2, t3;
-    if (p <= 1) {
+    if (p <= L) {
       t1 = p - as;
       t2 = 0;
       t3 = p - bs;
     } else {
-      t1 = 1 - as;
-      t2 = x - 1;  // (1 - as^2)/2 + t2 + (1 - bs^2)/2 = sign dv
-      t3 = 1 - bs;
+      t1 = L - as;
+      t2 = (x - L * L) / L;  // (L^2 - as^2)/2 + L t2 + (L^2 - bs^2)/2 = sign dv
+      t3 = L - bs;
     }
     t1 = std::max(0.0, t1);
     t3 = std::max(0.0, t3);
@@ -127,8 +135,8 @@ bool velocity_change(double v, double a, double w, double b, double* t, double* 
   return best < kInf;
 }
 
-// integrates a normalized profile and checks it: phase lengths >= 0, |a| <= 1, |v| <= V
-// (also inside the phases, where a crosses zero), and the end state. Negative lengths by
+// integrates a normalized profile and checks it: phase lengths >= 0, -Ad <= a <= Au,
+// -Vd <= v <= Vu (also inside the phases, where a crosses zero), and the end state. Negative lengths by
 // rounding are set to zero.
 bool valid(Seven& s, const Norm& n) {
   double scale_t = 0;
@@ -139,13 +147,14 @@ bool valid(Seven& s, const Norm& n) {
       x = 0;  // (also -0: a phase table printing "-0")
     }
   }
-  // rounding of the velocities in play (a braked start may be far beyond V)
-  const double vtol = std::max({n.V, std::abs(n.v0), std::abs(n.vf)}) * kLimitTol, alim = 1 + kLimitTol;
-  // v may be beyond V only on the side where the start (a brake's end) is, and only come
-  // back from there: the allowance shrinks with it, and is gone once v is inside
-  double over = std::max(0.0, n.v0 - n.V), under = std::max(0.0, -n.v0 - n.V);
+  // rounding of the velocities in play (a braked start may be far beyond the limits)
+  const double vtol = std::max({n.Vu, n.Vd, std::abs(n.v0), std::abs(n.vf)}) * kLimitTol;
+  const double a_hi = n.Au * (1 + kLimitTol), a_lo = -n.Ad * (1 + kLimitTol);
+  // v may be beyond a limit only on the side where the start (a brake's end) is, and only
+  // come back from there: the allowance shrinks with it, and is gone once v is inside
+  double over = std::max(0.0, n.v0 - n.Vu), under = std::max(0.0, -n.v0 - n.Vd);
   auto velocity_ok = [&](double vv) {
-    const double e_over = vv - n.V, e_under = -vv - n.V;
+    const double e_over = vv - n.Vu, e_under = -vv - n.Vd;
     if (e_over <= vtol && e_under <= vtol) {
       over = under = 0;
       return true;
@@ -161,6 +170,10 @@ bool valid(Seven& s, const Norm& n) {
   for (int k = 0; k < 7; ++k) {
     const double t = s.t[k], j = s.j[k];
     if (t == 0) continue;
+    // the cruise holds a = 0 exactly, as build_into makes it (the rounding residue of the
+    // phases before it, over a long cruise, drifted v past the tolerance: a braked start
+    // 185 units away, cruising 1192 time units)
+    if (k == 3 && j == 0 && std::abs(a) <= 1e-9) a = 0;
     const double a1 = a + j * t;
     // velocity extremum inside the phase
     if (j != 0 && (a < 0) != (a1 < 0) && a != 0 && a1 != 0) {
@@ -170,7 +183,7 @@ bool valid(Seven& s, const Norm& n) {
     v += t * (a + t * j / 2);
     a = a1;
     total += t;
-    if (std::abs(a) > alim || !velocity_ok(v)) return false;
+    if (a > a_hi || a < a_lo || !velocity_ok(v)) return false;
     a_peak = std::max(a_peak, std::abs(a));
     v_peak = std::max(v_peak, std::abs(v));
   }
@@ -198,11 +211,11 @@ struct Candidates {
   }
 };
 
-// the cruise profile at v = V (direction +1): velocity change, cruise, velocity change
+// the cruise profile at v = Vu (direction +1): velocity change, cruise, velocity change
 void cruise_candidate(const Norm& n, int dir, Candidates& out) {
   Seven s;
-  if (!velocity_change(n.v0, n.a0, n.V, 0, &s.t[0], &s.j[0])) return;
-  if (!velocity_change(n.V, 0, n.vf, n.af, &s.t[4], &s.j[4])) return;
+  if (!velocity_change(n, n.v0, n.a0, n.Vu, 0, &s.t[0], &s.j[0])) return;
+  if (!velocity_change(n, n.Vu, 0, n.vf, n.af, &s.t[4], &s.j[4])) return;
   // displacement of the two velocity changes
   double p = 0, v = n.v0, a = n.a0;
   for (int k = 0; k < 7; ++k) {
@@ -212,11 +225,11 @@ void cruise_candidate(const Norm& n, int dir, Candidates& out) {
     v += t * (a + t * j / 2);
     a += j * t;
     if (k == 2) {
-      v = n.V;  // the cruise starts exactly at V, a = 0
+      v = n.Vu;  // the cruise starts exactly at Vu, a = 0
       a = 0;
     }
   }
-  s.t[3] = (n.pd - p) / n.V;
+  s.t[3] = (n.pd - p) / n.Vu;
   s.j[3] = 0;
   if (s.t[3] < 0) return;
   if (valid(s, n)) out.add(s, dir);
@@ -271,24 +284,26 @@ int depressed_cubic_roots(double p, double q, double* x) {
   return n;
 }
 
-// the real roots of t (2 t^2 - 3 t + k): the critical points of the acc0/acc1 quartics
-int acc_critical_points(double k, double* x) {
+// the real roots of t (2 t^2 - 3 A t + k): the critical points of the acc0/acc1 quartics
+int acc_critical_points(double A, double k, double* x) {
   int n = 0;
   x[n++] = 0;
-  const double disc = 9 - 8 * k;
+  const double disc = 9 * A * A - 8 * k;
   if (disc >= 0) {
     const double sq = std::sqrt(disc);
-    x[n++] = (3 + sq) / 4;
-    x[n++] = 2 * k / (3 + sq);  // (3 - sq)/4 without cancellation
+    x[n++] = (3 * A + sq) / 4;
+    x[n++] = 2 * k / (3 * A + sq);  // (3 A - sq)/4 without cancellation
   }
   return n;
 }
 
 // the profiles without a cruise (direction +1): none, acc0, acc1, acc0_acc1
 void none_acc_candidates(const Norm& n, int dir, Candidates& out) {
-  const double v0 = n.v0, a0 = n.a0, vf = n.vf, af = n.af, pd = n.pd;
+  const double v0 = n.v0, a0 = n.a0, vf = n.vf, af = n.af, pd = n.pd, A1 = n.Au, A2 = n.Ad;
   const double a02 = a0 * a0, af2 = af * af, a03 = a02 * a0, af3 = af2 * af, a04 = a02 * a02, af4 = af2 * af2;
   const double h = vf - v0 + 0.5 * (a02 - af2);
+  // the part of the acc0, acc1 and acc0_acc1 constant terms without the limits
+  const double c_free = -3 * a04 + 3 * af4 + 12 * a02 * v0 - 12 * af2 * vf - 12 * v0 * v0 + 12 * vf * vf;
   // jerk pattern +1, 0, -1, (cruise 0), (-1 merged into t3: 0), 0, +1
   auto make = [&](double t1, double t2, double t3, double t4, double t5) {
     Seven s;
@@ -297,8 +312,8 @@ void none_acc_candidates(const Norm& n, int dir, Candidates& out) {
     if (valid(s, n)) out.add(s, dir);
   };
   detail::RootList roots;
-  const double tmax = 2 * (1 + 1e-9);
-  {  // none
+  const double tmax = (A1 + A2) * (1 + 1e-9);  // t3 = p1 - p2 <= Au + Ad
+  {                                            // none
     const double e = 2 * v0 - 2 * vf - a02 + af2;
     const double c[5] = {-3 * e * e, -16 * (3 * pd + 3 * a0 * v0 - 3 * af * vf - a03 + af3),
                          24 * (2 * v0 + 2 * vf - a02 - af2), 0, 12};
@@ -315,43 +330,45 @@ void none_acc_candidates(const Norm& n, int dir, Candidates& out) {
     }
   }
   roots.n = 0;
-  {  // acc0: p1 = 1
-    const double c0 = 12 * v0 - 12 * vf - 6 * a02 + 6 * af2 - 24 * pd - 24 * a0 * v0 + 24 * af * vf + 8 * a03 -
-                      8 * af3 - 12 * v0 * v0 + 12 * vf * vf + 12 * a02 * v0 - 12 * af2 * vf - 3 * a04 + 3 * af4;
-    const double c[5] = {c0, 0, 12 * (1 + 2 * vf - af2), -24, 12};
-    // c' = 24 t (2 t^2 - 3 t + k), k = c[2]/12
+  {  // acc0: p1 = Au
+    const double c0 = c_free + A1 * (8 * a03 - 24 * a0 * v0 - 8 * af3 + 24 * af * vf - 24 * pd) +
+                      A1 * A1 * (6 * af2 - 6 * a02 + 12 * v0 - 12 * vf);
+    const double c[5] = {c0, 0, 12 * (A1 * A1 + 2 * vf - af2), -24 * A1, 12};
+    // c' = 24 t (2 t^2 - 3 Au t + k), k = c[2]/12
     double crit[3];
-    const int nc = acc_critical_points(c[2] / 12, crit);
-    // t5 = af - 1 + t >= 0
-    quartic_roots(c, std::max(0.0, 1 - af - 1e-9), tmax, crit, nc, roots);
+    const int nc = acc_critical_points(A1, c[2] / 12, crit);
+    // t5 = af - Au + t >= 0
+    quartic_roots(c, std::max(0.0, A1 - af - 1e-9), tmax, crit, nc, roots);
     for (int i = 0; i < roots.n; ++i) {
       const double t = roots.x[i];
-      make(1 - a0, t * t - 2 * t + h, t, 0, af - (1 - t));
+      make(A1 - a0, (t * t - 2 * A1 * t + h) / A1, t, 0, af - (A1 - t));
     }
   }
   roots.n = 0;
-  {  // acc1: p2 = -1
-    const double c1 = -12 * v0 + 12 * vf + 6 * a02 - 6 * af2 - 24 * pd - 24 * a0 * v0 + 24 * af * vf + 8 * a03 -
-                      8 * af3 + 12 * v0 * v0 - 12 * vf * vf - 12 * a02 * v0 + 12 * af2 * vf + 3 * a04 - 3 * af4;
-    const double c[5] = {c1, 0, 12 * (1 + 2 * v0 - a02), -24, 12};
+  {  // acc1: p2 = -Ad
+    const double c1 = -c_free + A2 * (8 * a03 - 24 * a0 * v0 - 8 * af3 + 24 * af * vf - 24 * pd) +
+                      A2 * A2 * (6 * a02 - 6 * af2 - 12 * v0 + 12 * vf);
+    const double c[5] = {c1, 0, 12 * (A2 * A2 + 2 * v0 - a02), -24 * A2, 12};
     double crit[3];
-    const int nc = acc_critical_points(c[2] / 12, crit);
-    // t1 = t - 1 - a0 >= 0
-    quartic_roots(c, std::max(0.0, 1 + a0 - 1e-9), tmax, crit, nc, roots);
+    const int nc = acc_critical_points(A2, c[2] / 12, crit);
+    // t1 = t - Ad - a0 >= 0
+    quartic_roots(c, std::max(0.0, A2 + a0 - 1e-9), tmax, crit, nc, roots);
     for (int i = 0; i < roots.n; ++i) {
       const double t = roots.x[i];
-      make(t - 1 - a0, 0, t, t * t - 2 * t - h, af + 1);
+      make(t - A2 - a0, 0, t, (t * t - 2 * A2 * t - h) / A2, af + A2);
     }
   }
   roots.n = 0;
-  {  // acc0_acc1: p1 = 1, p2 = -1
-    const double c2 = 48 + 84 * v0 + 12 * vf - 42 * a02 - 6 * af2 - 24 * pd - 24 * a0 * v0 + 24 * af * vf + 8 * a03 -
-                      8 * af3 + 12 * v0 * v0 - 12 * vf * vf - 12 * a02 * v0 + 12 * af2 * vf + 3 * a04 - 3 * af4;
-    const double c[3] = {c2, 24 * (3 + 2 * v0 - a02), 24};
+  {  // acc0_acc1: p1 = Au, p2 = -Ad
+    const double A12 = A1 + A2;
+    const double c2 = -c_free + 12 * A1 * A1 * A12 * A12 + A1 * (A1 + 2 * A2) * (24 * v0 - 12 * a02) +
+                      A2 * (8 * a03 - 24 * a0 * v0 - 8 * af3 + 24 * af * vf - 24 * pd) +
+                      A2 * A2 * (12 * v0 + 12 * vf - 6 * a02 - 6 * af2);
+    const double c[3] = {c2, 12 * A12 * (2 * A1 * A1 + A1 * A2 - a02 + 2 * v0), 12 * A1 * A12};
     detail::roots_in(c, 2, 0, kInf, roots);
     for (int i = 0; i < roots.n; ++i) {
       const double t2 = roots.x[i];
-      make(1 - a0, t2, 2, t2 - h, af + 1);
+      make(A1 - a0, t2, A12, (A1 * A1 - A2 * A2 + A1 * t2 - h) / A2, af + A2);
     }
   }
 }
@@ -370,58 +387,62 @@ struct Brake {
   double a_hold = 0;  // the acceleration the second phase holds
 };
 
-// velocity too high (or about to be): jerk -1 to a = -1 unless v reaches V first, then hold -1
-void velocity_brake(double v0, double a0, double V, Brake& b) {
+// velocity too high (or about to be): jerk -1 to a = -Ad unless v reaches Vu first (or the
+// point from which bringing a back to 0 would end at -Vd), then hold -Ad
+void velocity_brake(const Norm& n, double v0, double a0, Brake& b) {
   b.j[0] = -1;
-  const double t_amin = a0 + 1;
-  const double t_vmax = a0 + std::sqrt(std::max(0.0, a0 * a0 + 2 * (v0 - V)));
-  const double t_vmin = a0 + std::sqrt(std::max(0.0, a0 * a0 / 2 + (v0 + V)));
+  const double t_amin = a0 + n.Ad;
+  const double t_vmax = a0 + std::sqrt(std::max(0.0, a0 * a0 + 2 * (v0 - n.Vu)));
+  const double t_vmin = a0 + std::sqrt(std::max(0.0, a0 * a0 / 2 + (v0 + n.Vd)));
   const double t_v = std::min(t_vmax, t_vmin);
   if (t_amin < t_v) {
     const double v_amin = v0 + t_amin * (a0 - t_amin / 2);
     b.t[0] = std::max(0.0, t_amin);
-    b.t[1] = std::max(0.0, std::min(v_amin - V, v_amin + V - 0.5));
-    b.a_hold = -1;
+    // held until v = Vu, or until the jerk back to a = 0 would end at -Vd
+    b.t[1] = std::max(0.0, std::min((v_amin - n.Vu) / n.Ad, (v_amin + n.Vd) / n.Ad - n.Ad / 2));
+    b.a_hold = -n.Ad;
   } else {
     b.t[0] = std::max(0.0, t_v);
   }
 }
 
-// acceleration above +1: jerk -1 to a = 1 (or a velocity brake when v will overshoot V)
-void acceleration_brake(double v0, double a0, double V, Brake& b) {
-  const double t_amax = a0 - 1;
+// acceleration above Au: jerk -1 to a = Au (or a velocity brake when v will overshoot Vu)
+void acceleration_brake(const Norm& n, double v0, double a0, Brake& b) {
+  const double t_amax = a0 - n.Au;
   const double v_amax = v0 + t_amax * (a0 - t_amax / 2);
   const double v_azero = v0 + a0 * a0 / 2;
-  if (v_azero > V) {
-    velocity_brake(v0, a0, V, b);
+  if (v_azero > n.Vu) {
+    velocity_brake(n, v0, a0, b);
     return;
   }
   b.j[0] = -1;
   b.t[0] = t_amax;
-  if (v_amax < -V) {
-    // still far below -V at a = 1: hold a = 1 until v is back (not past the point where the
-    // final jerk-down would overshoot +V)
-    b.t[1] = std::max(0.0, std::min(-V - v_amax, -0.5 - (v_amax - V)));
-    b.a_hold = 1;
+  if (v_amax < -n.Vd) {
+    // still far below -Vd at a = Au: hold a = Au until v is back (not past the point where
+    // the final jerk-down would overshoot Vu)
+    b.t[1] = std::max(0.0, std::min((-n.Vd - v_amax) / n.Au, (n.Vu - v_amax) / n.Au - n.Au / 2));
+    b.a_hold = n.Au;
   }
 }
 
-Brake brake_for(double v0, double a0, double V) {
+// the brake of the start (v0, a0) of n
+Brake brake_for(const Norm& n) {
+  const double v0 = n.v0, a0 = n.a0;
   Brake b;
   auto mirror = [](Brake m) {
     for (double& x : m.j) x = -x;
     m.a_hold = -m.a_hold;
     return m;
   };
-  if (a0 > 1) {
-    acceleration_brake(v0, a0, V, b);
-  } else if (a0 < -1) {
-    acceleration_brake(-v0, -a0, V, b);
+  if (a0 > n.Au) {
+    acceleration_brake(n, v0, a0, b);
+  } else if (a0 < -n.Ad) {
+    acceleration_brake(mirrored(n), -v0, -a0, b);
     b = mirror(b);
-  } else if ((v0 > V && v0 - a0 * a0 / 2 > -V) || (a0 > 0 && v0 + a0 * a0 / 2 > V)) {
-    velocity_brake(v0, a0, V, b);
-  } else if ((v0 < -V && v0 + a0 * a0 / 2 < V) || (a0 < 0 && v0 - a0 * a0 / 2 < -V)) {
-    velocity_brake(-v0, -a0, V, b);
+  } else if ((v0 > n.Vu && v0 - a0 * a0 / 2 > -n.Vd) || (a0 > 0 && v0 + a0 * a0 / 2 > n.Vu)) {
+    velocity_brake(n, v0, a0, b);
+  } else if ((v0 < -n.Vd && v0 + a0 * a0 / 2 < n.Vu) || (a0 < 0 && v0 - a0 * a0 / 2 < -n.Vd)) {
+    velocity_brake(mirrored(n), -v0, -a0, b);
     b = mirror(b);
   }
   return b;
@@ -495,15 +516,42 @@ struct Prepared {
   double t_brake = 0;  // [s]
 };
 
+// "vmax = 2" for symmetric limits, "[vmin, vmax] = [-1, 2]" for asymmetric ones
+// (appended piece by piece: GCC 12 warns, -Wstringop-overflow, on chained operator+)
+std::string limits_text(char name, double lo, double hi, bool symmetric) {
+  std::string s;
+  if (symmetric) {
+    s.push_back(name);
+    s.append("max = ");
+  } else {
+    s.append("[");
+    s.push_back(name);
+    s.append("min, ");
+    s.push_back(name);
+    s.append("max] = [");
+    s.append(format_number(lo));
+    s.append(", ");
+  }
+  s.append(format_number(hi));
+  if (!symmetric) s.append("]");
+  return s;
+}
+
 std::optional<Error> target_error(const StateMove& m, const KinematicLimits& l) {
-  if (std::abs(m.vf) > l.vmax) return invalid("vf", m.vf, "exceeds vmax = " + format_number(l.vmax));
-  if (std::abs(m.af) > l.amax) return invalid("af", m.af, "exceeds amax = " + format_number(l.amax));
-  // reachable within vmax: the velocity before a target acceleration af is vf - af|af|/(2 jmax)
+  const double vlo = l.v_lower(), alo = l.a_lower();
+  const bool vsym = vlo == -l.vmax, asym = alo == -l.amax;
+  const char* beyond_v = vsym ? "exceeds " : "outside ";
+  const char* beyond_a = asym ? "exceeds " : "outside ";
+  if (m.vf > l.vmax || m.vf < vlo) return invalid("vf", m.vf, beyond_v + limits_text('v', vlo, l.vmax, vsym));
+  if (m.af > l.amax || m.af < alo) return invalid("af", m.af, beyond_a + limits_text('a', alo, l.amax, asym));
+  // reachable within the velocity limits: the velocity before a target acceleration af is
+  // vf - af|af|/(2 jmax)
   const double v_before = m.vf - m.af * std::abs(m.af) / (2 * l.jmax);
-  if (std::abs(v_before) > l.vmax) {
+  if (v_before > l.vmax || v_before < vlo) {
     return invalid("af", m.af,
-                   "the target cannot be reached within vmax = " + format_number(l.vmax) +
-                       " (the velocity before it, vf - af|af|/(2 jmax) = " + format_number(v_before) + ", exceeds it)");
+                   "the target cannot be reached within " + limits_text('v', vlo, l.vmax, vsym) +
+                       " (the velocity before it, vf - af|af|/(2 jmax) = " + format_number(v_before) + ", " +
+                       (vsym ? "exceeds it)" : "is outside)"));
   }
   return std::nullopt;
 }
@@ -513,15 +561,17 @@ Prepared prepare(const StateMove& m, const KinematicLimits& l) {
   pr.u = units_of(l);
   const Units& u = pr.u;
   Norm& n = pr.n;
-  n.V = l.vmax / u.v;
+  n.Vu = l.vmax / u.v;
+  n.Vd = -l.v_lower() / u.v;
+  n.Au = 1;
+  n.Ad = -l.a_lower() / u.a;
   n.v0 = m.v0 / u.v;
   n.a0 = m.a0 / u.a;
   n.vf = m.vf / u.v;
   n.af = m.af / u.a;
   n.pd = (m.qf - m.q0) / u.p;
-  const double V = n.V;
   // the brake, and the state it leaves (clamped to the limits it reaches, against rounding)
-  pr.br = brake_for(n.v0, n.a0, V);
+  pr.br = brake_for(n);
   const Brake& br = pr.br;
   double p = 0, v = n.v0, a = n.a0;
   for (int k = 0; k < 2; ++k) {
@@ -533,10 +583,11 @@ Prepared prepare(const StateMove& m, const KinematicLimits& l) {
   }
   n.pd -= p;
   // a brake may end above vmax with the acceleration taking it back down (when the velocity
-  // band is too narrow to reach vmax without overshooting -vmax); only rounding is clamped
-  if (std::abs(std::abs(v) - V) <= kLimitTol * V) v = std::clamp(v, -V, V);
+  // band is too narrow to reach vmax without overshooting vmin); only rounding is clamped
+  if (std::abs(v - n.Vu) <= kLimitTol * n.Vu) v = std::min(v, n.Vu);
+  if (std::abs(v + n.Vd) <= kLimitTol * n.Vd) v = std::max(v, -n.Vd);
   n.v0 = v;
-  n.a0 = std::clamp(a, -1.0, 1.0);
+  n.a0 = std::clamp(a, -n.Ad, n.Au);
   pr.t_brake = (br.t[0] + br.t[1]) * u.t;
   return pr;
 }
@@ -550,7 +601,8 @@ bool fits(Seven& s, const Norm& n, double Tn) { return valid(s, n) && std::abs(s
 // cruise for the rest of Tn (negative when they take longer than Tn: continued for the
 // bracketing, rejected by fits())
 double cruise_residual(const Norm& n, double Tn, double w, Seven& s) {
-  if (!velocity_change(n.v0, n.a0, w, 0, &s.t[0], &s.j[0]) || !velocity_change(w, 0, n.vf, n.af, &s.t[4], &s.j[4])) {
+  if (!velocity_change(n, n.v0, n.a0, w, 0, &s.t[0], &s.j[0]) ||
+      !velocity_change(n, w, 0, n.vf, n.af, &s.t[4], &s.j[4])) {
     return std::numeric_limits<double>::quiet_NaN();
   }
   double p = 0, v = n.v0, a = n.a0, t12 = 0;
@@ -573,7 +625,7 @@ double cruise_residual(const Norm& n, double Tn, double w, Seven& s) {
 
 // a position residual this small is a root: 1e-5 of what fits() accepts at the end state
 double residual_tol(const Norm& n, double Tn) {
-  return 1e-14 * (std::abs(n.pd) + (std::abs(n.v0) + std::abs(n.vf) + n.V) * Tn);
+  return 1e-14 * (std::abs(n.pd) + (std::abs(n.v0) + std::abs(n.vf) + std::max(n.Vu, n.Vd)) * Tn);
 }
 
 // the root of g on [lo, hi] (g(lo) = glo and g(hi) = ghi of opposite signs) by the
@@ -619,22 +671,22 @@ double bracketed_root(G g, double lo, double hi, double glo, double ghi, double 
 // one time-optimal velocity change between (v, a) and (w, b), one of a and b zero, in
 // closed form: its duration and displacement (the residual's inner loop; the phases
 // themselves come from velocity_change at the root)
-inline void change_time_distance(double v, double a, double w, double b, double& T, double& D) {
+inline void change_time_distance(const Norm& n, double v, double a, double w, double b, double& T, double& D) {
   const double sigma = (w - v) >= 0.5 * (a * std::abs(a) + b * std::abs(b)) ? 1.0 : -1.0;
   const double as = sigma * a, bs = sigma * b;
   const double x = std::max(0.0, sigma * (w - v) + 0.5 * (as * as + bs * bs));
-  const double p = std::sqrt(x);
+  const double p = std::sqrt(x), L = sigma > 0 ? n.Au : n.Ad;
   double t1, t2, t3, peak;
-  if (p <= 1) {
+  if (p <= L) {
     t1 = std::max(0.0, p - as);
     t2 = 0;
     t3 = std::max(0.0, p - bs);
     peak = p;
   } else {
-    t1 = 1 - as;
-    t2 = x - 1;
-    t3 = 1 - bs;
-    peak = 1;
+    t1 = L - as;
+    t2 = (x - L * L) / L;
+    t3 = L - bs;
+    peak = L;
   }
   const double j = sigma, ap = sigma * peak;
   // phase 1 at jerk j from (v, a), phase 2 at a = ap, phase 3 at jerk -j
@@ -650,12 +702,12 @@ inline void change_time_distance(double v, double a, double w, double b, double&
 // cruise_residual without the phases
 inline double cruise_residual_fast(const Norm& n, double Tn, double w) {
   double T1, D1, T2, D2;
-  change_time_distance(n.v0, n.a0, w, 0, T1, D1);
-  change_time_distance(w, 0, n.vf, n.af, T2, D2);
+  change_time_distance(n, n.v0, n.a0, w, 0, T1, D1);
+  change_time_distance(n, w, 0, n.vf, n.af, T2, D2);
   return D1 + D2 + w * (Tn - T1 - T2) - n.pd;
 }
 
-// a cruise at the velocity w in [-V, V] that makes Tn: the residual sampled on a grid and at
+// a cruise at the velocity w in [-Vd, Vu] that makes Tn: the residual sampled on a grid and at
 // the velocities where a velocity change switches its pattern (there the time and the
 // displacement go like the square root of the distance to the switch: the bracket is then
 // solved in u with w = switch +- u^2, where the residual is smooth), each sign change
@@ -665,14 +717,15 @@ bool fit_cruise(const Norm& n, double Tn, int grid, Seven& out) {
   std::array<double, kMaxGrid + 4> w{};
   std::array<bool, kMaxGrid + 4> kink{};
   int nw = 0;
-  for (int k = 0; k <= grid; ++k) w[nw++] = n.V * (2.0 * k / grid - 1);
+  for (int k = 0; k <= grid; ++k) w[nw++] = -n.Vd + (n.Vu + n.Vd) * k / grid;
   const double kinks[3] = {n.v0 + n.a0 * std::abs(n.a0) / 2, n.vf - n.af * std::abs(n.af) / 2, 0.0};
   for (int i = 0; i < 2; ++i) {
-    if (kinks[i] > -n.V && kinks[i] < n.V) w[nw++] = kinks[i];
+    if (kinks[i] > -n.Vd && kinks[i] < n.Vu) w[nw++] = kinks[i];
   }
   std::sort(w.begin(), w.begin() + nw);
   for (int k = 0; k < nw; ++k) {
-    for (int i = 0; i < 2; ++i) kink[k] = kink[k] || std::abs(w[k] - kinks[i]) <= 1e-15 * (n.V + std::abs(kinks[i]));
+    for (int i = 0; i < 2; ++i)
+      kink[k] = kink[k] || std::abs(w[k] - kinks[i]) <= 1e-15 * (n.Vu + n.Vd + std::abs(kinks[i]));
   }
   Seven s;
   double g_prev = cruise_residual_fast(n, Tn, w[0]);
@@ -711,8 +764,8 @@ bool fit_cruise(const Norm& n, double Tn, int grid, Seven& out) {
 //   (b) no first plateau (t2 = 0, t4 = K - 2y): p2 = (h - y^2)/K, the same equation;
 //   (e) two equal plateaus (t2 = t4 = K/2 - y): p1 = h/K + y/2 and
 //       3 K^2 y (K - y) + ce = 0;
-//   (c) the first plateau at amax (p1 = 1), the second free: a quadratic in y;
-//   (d) the second plateau at -amax (p2 = -1), the first free: a quadratic in y;
+//   (c) the first plateau at the upper limit (p1 = Au), the second free: a quadratic in y;
+//   (d) the second plateau at the lower limit (p2 = -Ad), the first free: a quadratic in y;
 // with h = vf - v0 + (a0^2 - af^2)/2 and c, ce as below.
 bool fit_plateau_one_direction(const Norm& n, double Tn, Seven& out) {
   const double a0 = n.a0, v0 = n.v0, af = n.af, vf = n.vf, pd = n.pd, T = Tn;
@@ -758,44 +811,57 @@ bool fit_plateau_one_direction(const Norm& n, double Tn, Seven& out) {
       if (attempt({p1 - a0, tp, y[i], 0, 0, tp, af - p1 + y[i]})) return true;
     }
   }
+  // (c) and (d), derived with sympy (Au = A1, Ad = A2), coefficients of y^0, y^1, y^2
+  const double A1 = n.Au, A2 = n.Ad;
   double qc[3], qd[3];
-  qc[0] = T * (-12 * T + a0 * (12 * a0 - 24) + af * (24 - 12 * af) - 24 * v0 + 24 * vf) +
-          a0 * (a0 * (a0 * (12 - 3 * a0) + af * (6 * af - 12) - 12 * vf - 12) + af * (24 - 12 * af) + 24 * vf) +
-          af * (af * (af * (12 - 3 * af) + 12 * vf - 12) - 24 * vf) +
-          v0 * (a0 * (12 * a0 - 24) + af * (24 - 12 * af) - 12 * v0 + 24 * vf) - 12 * vf * vf;
-  qc[1] = T * (12 * T + a0 * (24 - 12 * a0) - 24 * af + 24 * v0 + 12) + a0 * (a0 * (-4 * a0 + 12 * af) - 24 * af + 12) +
-          af * (af * (24 - 8 * af) + 24 * vf - 12) - 24 * pd + v0 * (24 - 24 * af) - 24 * vf;
-  qc[2] = -12 * T + a0 * (6 * a0 - 12) + af * (12 - 6 * af) - 12 * v0 + 12 * vf;
-  qd[0] = T * (-12 * T + a0 * (-12 * a0 - 24) + af * (12 * af + 24) + 24 * v0 - 24 * vf) +
-          a0 * (a0 * (a0 * (-3 * a0 - 12) + af * (6 * af + 12) - 12 * vf - 12) + af * (12 * af + 24) - 24 * vf) +
-          af * (af * (af * (-3 * af - 12) + 12 * vf - 12) + 24 * vf) +
-          v0 * (a0 * (12 * a0 + 24) + af * (-12 * af - 24) - 12 * v0 + 24 * vf) - 12 * vf * vf;
-  qd[1] = T * (12 * T + 24 * a0 + af * (-12 * af - 24) + 24 * vf + 12) +
-          a0 * (a0 * (8 * a0 + 24) + af * (-12 * af - 24) + 24 * vf + 12) + af * (4 * af * af - 12) - 24 * pd +
-          v0 * (-24 * a0 - 24) + 24 * vf;
-  qd[2] = -12 * T + a0 * (-6 * a0 - 12) + af * (6 * af + 12) + 12 * v0 - 12 * vf;
+  qc[0] = A1 * (-12 * A1 * af * af + af * (12 * af * af - 24 * vf)) +
+          T * (-12 * A1 * A1 * T - 24 * A1 * v0 + A1 * (24 * A1 * af - 12 * af * af + 24 * vf) +
+               a0 * (-24 * A1 * A1 + 12 * A1 * a0)) +
+          a0 * (A1 * (24 * A1 * af - 12 * af * af + 24 * vf) +
+                a0 * (A1 * (-12 * A1 - 12 * af) + a0 * (12 * A1 - 3 * a0) + 6 * af * af - 12 * vf)) +
+          af * af * (-3 * af * af + 12 * vf) +
+          v0 * (24 * A1 * af + a0 * (-24 * A1 + 12 * a0) - 12 * af * af - 12 * v0 + 24 * vf) - 12 * vf * vf;
+  qc[1] = A1 * (-12 * A1 * af + 24 * af * af - 24 * vf) +
+          T * (12 * A1 * T + A1 * (12 * A1 - 24 * af) + a0 * (24 * A1 - 12 * a0) + 24 * v0) +
+          a0 * (A1 * (12 * A1 - 24 * af) + a0 * (-4 * a0 + 12 * af)) + af * (-8 * af * af + 24 * vf) - 24 * pd +
+          v0 * (24 * A1 - 24 * af);
+  qc[2] = -12 * A1 * T + 12 * A1 * af + a0 * (-12 * A1 + 6 * a0) - 6 * af * af - 12 * v0 + 12 * vf;
+  qd[0] = A2 * (-12 * A2 * af * af + af * (-12 * af * af + 24 * vf)) +
+          T * (-12 * A2 * A2 * T + 24 * A2 * v0 + A2 * (24 * A2 * af + 12 * af * af - 24 * vf) +
+               a0 * (-24 * A2 * A2 - 12 * A2 * a0)) +
+          a0 * (A2 * (24 * A2 * af + 12 * af * af - 24 * vf) +
+                a0 * (A2 * (-12 * A2 + 12 * af) + a0 * (-12 * A2 - 3 * a0) + 6 * af * af - 12 * vf)) +
+          af * af * (-3 * af * af + 12 * vf) +
+          v0 * (-24 * A2 * af + a0 * (24 * A2 + 12 * a0) - 12 * af * af - 12 * v0 + 24 * vf) - 12 * vf * vf;
+  qd[1] = A2 * (-12 * A2 * af + 24 * vf) +
+          T * (12 * A2 * T + 24 * A2 * a0 + A2 * (12 * A2 - 24 * af) - 12 * af * af + 24 * vf) +
+          a0 * (A2 * (12 * A2 - 24 * af) + a0 * (24 * A2 + 8 * a0) - 12 * af * af + 24 * vf) + 4 * af * af * af -
+          24 * pd + v0 * (-24 * A2 - 24 * a0);
+  qd[2] = -12 * A2 * T + 12 * A2 * af + a0 * (-12 * A2 - 6 * a0) + 6 * af * af + 12 * v0 - 12 * vf;
   detail::RootList roots;
-  const double ymax = 2 * (1 + 1e-9);
+  const double ymax = (A1 + A2) * (1 + 1e-9);
   detail::roots_in(qc, 2, 0, ymax, roots);
   for (int i = 0; i < roots.n; ++i) {  // (c)
     const double y = roots.x[i];
     if (!(y > 0)) continue;
-    const double t2 = -(-2 * T * y + 2 * T - a0 * a0 - 2 * a0 * y + 2 * a0 + af * af + 2 * af * y - 2 * af + 2 * v0 -
-                        2 * vf + 2 * y * y) /
+    const double t2 = (-2 * A1 * T - 2 * A1 * a0 + 2 * A1 * af + 2 * T * y + a0 * a0 + 2 * a0 * y - af * af -
+                       2 * af * y - 2 * v0 + 2 * vf - 2 * y * y) /
                       (2 * y);
-    const double t4 = -(-2 * T + a0 * a0 - 2 * a0 - af * af + 2 * af - 2 * v0 + 2 * vf + 2 * y * y) / (2 * y);
-    if (attempt({1 - a0, t2, y, 0, 0, t4, af - 1 + y})) return true;
+    const double t4 = (2 * A1 * T + 2 * A1 * a0 - 2 * A1 * af - a0 * a0 + af * af + 2 * v0 - 2 * vf - 2 * y * y) /
+                      (2 * y);
+    if (attempt({A1 - a0, t2, y, 0, 0, t4, af - A1 + y})) return true;
   }
   roots.n = 0;
   detail::roots_in(qd, 2, 0, ymax, roots);
   for (int i = 0; i < roots.n; ++i) {  // (d)
     const double y = roots.x[i];
     if (!(y > 0)) continue;
-    const double t2 = -(-2 * T - a0 * a0 - 2 * a0 + af * af + 2 * af + 2 * v0 - 2 * vf + 2 * y * y) / (2 * y);
-    const double t4 = -(-2 * T * y + 2 * T + a0 * a0 - 2 * a0 * y + 2 * a0 - af * af + 2 * af * y - 2 * af - 2 * v0 +
-                        2 * vf + 2 * y * y) /
+    const double t2 = (2 * A2 * T + 2 * A2 * a0 - 2 * A2 * af + a0 * a0 - af * af - 2 * v0 + 2 * vf - 2 * y * y) /
                       (2 * y);
-    if (attempt({y - 1 - a0, t2, y, 0, 0, t4, af + 1})) return true;
+    const double t4 = (-2 * A2 * T - 2 * A2 * a0 + 2 * A2 * af + 2 * T * y - a0 * a0 + 2 * a0 * y + af * af -
+                       2 * af * y + 2 * v0 - 2 * vf - 2 * y * y) /
+                      (2 * y);
+    if (attempt({y - A2 - a0, t2, y, 0, 0, t4, af + A2})) return true;
   }
   return false;
 }
@@ -842,18 +908,18 @@ double position_residual(const Norm& n, const Seven& s) {
 //   jerk +1, -1, +1, -1 without plateaus (between an extremal profile of one direction and
 //   one of the other): a0 -> p1 -> p2 -> p3 -> af with p1 - p2 + p3 = M = (Tn + a0 + af)/2
 //   and p1^2 - p2^2 + p3^2 = G = vf - v0 + (a0^2 + af^2)/2, sampled over p2;
-//   jerk -1 to a plateau p1 below a0, -1 for y, +1 to af (a start at amax slowed down):
+//   jerk -1 to a plateau p1 below a0, -1 for y, +1 to af (a start at the limit slowed down):
 //   p1^2 + (Tn - a0 - af) p1 + (a0^2 + af^2)/2 + v0 - vf - y^2 = 0, sampled over y;
 //   jerk +1 for p2 + y - a0, -1 for y, a plateau at p2, -1 to af (its mirror in time):
 //   p2^2 - (Tn + a0 + af) p2 + (a0^2 + af^2)/2 - v0 + vf - y^2 = 0, sampled over y;
-//   jerk +1, -1, +1, -1 with its first or last peak at amax, held there (a start moving fast
+//   jerk +1, -1, +1, -1 with its first or last peak at the limit, held there (a start moving fast
 //   toward the target that must slow down, dip and brake at the limit: between the cruise
 //   fits, which end when the cruise shrinks to nothing, and the plateau fits), sampled over
 //   the dip p2, or with both peaks held there, sampled over how the plateaus share their
 //   time (derived below). (Missing until the via-point S-curve met them: 115 of 4,717,204
 //   random fits found no profile before, 21 with the one-peak cases, 0 with all three.)
 bool fit_other_one_direction(const Norm& n, double Tn, int grid, Seven& out) {
-  const double a0 = n.a0, af = n.af, v0 = n.v0, vf = n.vf;
+  const double a0 = n.a0, af = n.af, v0 = n.v0, vf = n.vf, A1 = n.Au, A2 = n.Ad;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (int sigma : {1, -1}) {
     auto udud = [&](double p2, Seven& s) {
@@ -865,7 +931,7 @@ bool fit_other_one_direction(const Norm& n, double Tn, int grid, Seven& out) {
       s.j = {1, 0, -1, 0, 1, 0, -1};
       return position_residual(n, s);
     };
-    if (sampled_fit(udud, -1, 1, grid, n, Tn, out)) return true;
+    if (sampled_fit(udud, -A2, A1, grid, n, Tn, out)) return true;
     auto slowed_start = [&](double y, Seven& s) {
       const double B = Tn - a0 - af, disc = B * B - 4 * (0.5 * (a0 * a0 + af * af) + v0 - vf - y * y);
       if (disc < 0) return nan;
@@ -874,7 +940,7 @@ bool fit_other_one_direction(const Norm& n, double Tn, int grid, Seven& out) {
       s.j = {-1, 0, -1, 0, -1, 0, 1};
       return position_residual(n, s);
     };
-    if (sampled_fit(slowed_start, 0, 2, grid, n, Tn, out)) return true;
+    if (sampled_fit(slowed_start, 0, A1 + A2, grid, n, Tn, out)) return true;
     auto slowed_end = [&](double y, Seven& s) {
       const double B = Tn + a0 + af, disc = B * B - 4 * (0.5 * (a0 * a0 + af * af) - v0 + vf - y * y);
       if (disc < 0) return nan;
@@ -883,42 +949,69 @@ bool fit_other_one_direction(const Norm& n, double Tn, int grid, Seven& out) {
       s.j = {1, 0, -1, 0, -1, 0, -1};
       return position_residual(n, s);
     };
-    if (sampled_fit(slowed_end, 0, 2, grid, n, Tn, out)) return true;
+    if (sampled_fit(slowed_end, 0, A1 + A2, grid, n, Tn, out)) return true;
   }
-  // jerk +1, -1, +1, -1 with the first or the last peak at the limit 1 and a plateau there:
-  // with the plateau's length from the duration, the velocity condition is, in both,
-  //   (p - 1)^2 - (p2 - 1)^2 = K = vf - v0 - Tn + 1 - a0 - af + (a0^2 + af^2)/2
-  // for the other peak p (<= 1: the root 1 - sqrt), sampled over the dip p2
-  const double K = vf - v0 - Tn + 1 - a0 - af + 0.5 * (a0 * a0 + af * af);
-  // the peak is real for p2 <= 1 - sqrt(-K): sampled up to that edge, where the root often lies
-  // (sampled past it, the last finite sample and the first NaN hide the sign change)
-  const double hi = K < 0 ? 1 - std::sqrt(-K) : 1;
-  if (!(hi > -1)) return false;
-  // (sampled on [-1, hi] only: a negative d there is rounding at the edge)
+  // the acceleration held at the limit Au next to a plateau below it, both on the same side of
+  // the jerk's one switch: jerk +1 to Au, held, -1 for y down to p2 = Au - y, held, -1 on to
+  // af; or, its mirror in time, +1 to p1 = Au - y, held, +1 for y up to Au, held, -1 to af.
+  // In both the plateaus share S = Tn - 2 Au + a0 + af and the velocity condition
+  //   Au^2 - (a0^2 + af^2)/2 + Au t_Au + p t_p = vf - v0
+  // gives the plateau below the limit t_p = (Au S - R)/y, R = vf - v0 - Au^2 + (a0^2 + af^2)/2;
+  // sampled over y. (Found by the asymmetric dense-grid test: 4 of 5,935,707 fits just above
+  // t_min, a start near amin and a target near amax, had no profile before: the shape between
+  // a cruise's end and a plateau leaving the limit.)
+  {
+    const double S = Tn - 2 * A1 + a0 + af, R = vf - v0 - A1 * A1 + 0.5 * (a0 * a0 + af * af);
+    const double y_lo = 1e-9 * (A1 + A2);  // (t_p is infinite at y = 0)
+    auto held_then_lower = [&](double y, Seven& s) {
+      const double tp = (A1 * S - R) / y;
+      s.t = {A1 - a0, S - tp, y, 0, 0, tp, A1 - y - af};
+      s.j = {1, 0, -1, 0, -1, 0, -1};
+      return position_residual(n, s);
+    };
+    if (sampled_fit(held_then_lower, y_lo, A1 + A2, grid, n, Tn, out)) return true;
+    auto lower_then_held = [&](double y, Seven& s) {
+      const double tp = (A1 * S - R) / y;
+      s.t = {A1 - y - a0, tp, y, 0, 0, S - tp, A1 - af};
+      s.j = {1, 0, 1, 0, -1, 0, -1};
+      return position_residual(n, s);
+    };
+    if (A1 - a0 > y_lo && sampled_fit(lower_then_held, y_lo, A1 - a0, grid, n, Tn, out)) return true;
+  }
+  // jerk +1, -1, +1, -1 with the first or the last peak at the limit Au and a plateau there:
+  // with the plateau's length from the duration, the velocity condition is, in both (sympy),
+  //   (p - Au)^2 - (p2 - Au)^2 = K = vf - v0 + Au^2 - Au (Tn + a0 + af) + (a0^2 + af^2)/2
+  // for the other peak p (<= Au: the root Au - sqrt), sampled over the dip p2
+  const double K = vf - v0 + A1 * A1 - A1 * (Tn + a0 + af) + 0.5 * (a0 * a0 + af * af);
+  // the peak is real for p2 <= Au - sqrt(-K): sampled up to that edge, where the root often
+  // lies (sampled past it, the last finite sample and the first NaN hide the sign change)
+  const double hi = K < 0 ? A1 - std::sqrt(-K) : A1;
+  if (!(hi > -A2)) return false;
+  // (sampled on [-Ad, hi] only: a negative d there is rounding at the edge)
   auto last_at_limit = [&](double p2, Seven& s) {
-    const double d = std::max(0.0, K + (p2 - 1) * (p2 - 1));
-    const double p1 = 1 - std::sqrt(d);
-    s.t = {p1 - a0, 0, p1 - p2, 0, 1 - p2, Tn - 2 * p1 + 2 * p2 - 2 + a0 + af, 1 - af};
+    const double d = std::max(0.0, K + (p2 - A1) * (p2 - A1));
+    const double p1 = A1 - std::sqrt(d);
+    s.t = {p1 - a0, 0, p1 - p2, 0, A1 - p2, Tn - 2 * p1 + 2 * p2 - 2 * A1 + a0 + af, A1 - af};
     s.j = {1, 0, -1, 0, 1, 0, -1};
     return position_residual(n, s);
   };
-  if (sampled_fit(last_at_limit, -1, hi, grid, n, Tn, out)) return true;
+  if (sampled_fit(last_at_limit, -A2, hi, grid, n, Tn, out)) return true;
   auto first_at_limit = [&](double p2, Seven& s) {
-    const double d = std::max(0.0, K + (p2 - 1) * (p2 - 1));
-    const double p3 = 1 - std::sqrt(d);
-    s.t = {1 - a0, Tn - 2 + a0 + af + 2 * p2 - 2 * p3, 1 - p2, 0, p3 - p2, 0, p3 - af};
+    const double d = std::max(0.0, K + (p2 - A1) * (p2 - A1));
+    const double p3 = A1 - std::sqrt(d);
+    s.t = {A1 - a0, Tn - 2 * A1 + a0 + af + 2 * p2 - 2 * p3, A1 - p2, 0, p3 - p2, 0, p3 - af};
     s.j = {1, 0, -1, 0, 1, 0, -1};
     return position_residual(n, s);
   };
-  if (sampled_fit(first_at_limit, -1, hi, grid, n, Tn, out)) return true;
+  if (sampled_fit(first_at_limit, -A2, hi, grid, n, Tn, out)) return true;
   // both peaks at the limit, each held: the duration and the velocity condition then fix the
-  // dip at the edge p2 = 1 - sqrt(-K) and the plateaus' sum S = Tn - 4 + a0 + af + 2 p2; the
+  // dip at the edge p2 = Au - sqrt(-K) and the plateaus' sum S = Tn - 4 Au + a0 + af + 2 p2; the
   // first plateau's share x of S is sampled
   if (K > 0) return false;
-  const double S = Tn - 4 + a0 + af + 2 * hi;
+  const double S = Tn - 4 * A1 + a0 + af + 2 * hi;
   if (!(S >= 0)) return false;
   auto both_at_limit = [&](double x, Seven& s) {
-    s.t = {1 - a0, x, 1 - hi, 0, 1 - hi, S - x, 1 - af};
+    s.t = {A1 - a0, x, A1 - hi, 0, A1 - hi, S - x, A1 - af};
     s.j = {1, 0, -1, 0, 1, 0, -1};
     return position_residual(n, s);
   };
@@ -1017,17 +1110,43 @@ Result<JerkLimitedPlan> plan_jerk_limited(const StateMove& m, const KinematicLim
   return plan;
 }
 
+namespace {
+
+std::optional<Error> far_beyond_error(const StateMove& m, const KinematicLimits& l) {
+  const double vlo = l.v_lower(), alo = l.a_lower();
+  if (m.v0 > kFarBeyond * l.vmax || m.v0 < kFarBeyond * vlo) {
+    const bool up = m.v0 > 0;
+    return invalid("v0", m.v0,
+                   std::string("more than 1e6 times ") + (up ? "vmax = " : "vmin = ") +
+                       format_number(up ? l.vmax : vlo) + " (too far to brake exactly)");
+  }
+  if (m.a0 > kFarBeyond * l.amax || m.a0 < kFarBeyond * alo) {
+    const bool up = m.a0 > 0;
+    return invalid("a0", m.a0,
+                   std::string("more than 1e6 times ") + (up ? "amax = " : "amin = ") +
+                       format_number(up ? l.amax : alo) + " (too far to brake exactly)");
+  }
+  // the velocity the start is bound for (where a reaches zero at full jerk)
+  const double v_bound = m.v0 + m.a0 * std::abs(m.a0) / (2 * l.jmax);
+  if (v_bound > kFarBeyond * l.vmax || v_bound < kFarBeyond * vlo) {
+    const bool up = v_bound > 0;
+    return invalid("a0", m.a0,
+                   "leads to a velocity v0 + a0|a0|/(2 jmax) = " + format_number(v_bound) +
+                       std::string(", more than 1e6 times ") + (up ? "vmax = " : "vmin = ") +
+                       format_number(up ? l.vmax : vlo) + " (too far to brake exactly)");
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 std::optional<Error> plan_jerk_limited_into(const StateMove& m, const KinematicLimits& l, JerkLimitedPlan& plan) {
   if (auto e = target_error(m, l)) return *e;
-  // a start far beyond the limits: the brake's rounding (relative to v0, a0) would be more
-  // than the limits' own rounding allowance (found by fuzz_planners: v0 = -4e13 under
-  // vmax = 32.5 ended 6e-5 above vmax)
-  if (std::abs(m.v0) > kFarBeyond * l.vmax) {
-    return invalid("v0", m.v0, "more than 1e6 times vmax = " + format_number(l.vmax) + " (too far to brake exactly)");
-  }
-  if (std::abs(m.a0) > kFarBeyond * l.amax) {
-    return invalid("a0", m.a0, "more than 1e6 times amax = " + format_number(l.amax) + " (too far to brake exactly)");
-  }
+  // a start far beyond a limit (on its own side): the brake's rounding (relative to v0, a0)
+  // would be more than the limits' own rounding allowance (found by fuzz_planners: v0 = -4e13
+  // under vmax = 32.5 ended 6e-5 above vmax; a0 = -9.2e5 under amin = -1.2e-4, 4.6e-6 above;
+  // a0 = 7.8e10 under amax = 1.6e11 and jmax = 1.5, bound for v = 2e21, 4.8e5 below vmin = -0.3)
+  if (auto e = far_beyond_error(m, l)) return *e;
   const Prepared pr = prepare(m, l);
   const Units& u = pr.u;
   const Norm& n = pr.n;
@@ -1132,7 +1251,7 @@ Result<PhaseProfile> fit_jerk_limited(const StateMove& m, const KinematicLimits&
 }
 
 std::optional<PhaseProfile> find_jerk_limited(const StateMove& m, const KinematicLimits& l, double T) {
-  if (target_error(m, l) || std::abs(m.v0) > kFarBeyond * l.vmax || std::abs(m.a0) > kFarBeyond * l.amax) {
+  if (target_error(m, l) || far_beyond_error(m, l)) {
     return std::nullopt;
   }
   const Prepared pr = prepare(m, l);

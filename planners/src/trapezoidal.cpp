@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -42,6 +43,10 @@ constexpr double kRoundTol = 1e-12;
 std::optional<Error> check_request(const AxisRequest& r) {
   if (!r.limits.vmax) return Error{"vmax: required for the trapezoidal profile"};
   if (!r.limits.amax) return Error{"amax: required for the trapezoidal profile"};
+  if (r.limits.vmin || r.limits.amin) {
+    return invalid(r.limits.vmin ? "vmin" : "amin", r.limits.vmin ? *r.limits.vmin : *r.limits.amin,
+                   "the trapezoidal profile takes symmetric limits only (asymmetric ones: the scurve profile)");
+  }
   const std::pair<const char*, double> zeros[] = {{"a0", r.a0}, {"af", r.af}, {"j0", r.j0}, {"jf", r.jf}};
   for (const auto& [name, x] : zeros) {
     if (x != 0) return invalid(name, x, "the trapezoidal profile starts and ends at zero acceleration and jerk");
@@ -76,9 +81,13 @@ Brake brake_of(AxisRequest& r) {
 // ramp up to vp = sqrt(amax dq + (v0^2 + vf^2) / 2) >= max(v0, vf), cruise at vmax if vp exceeds it
 Plan optimal_up(double dq, double v0, double vf, double vmax, double amax) {
   const double m = std::max(v0, vf);
-  double x = amax * dq + 0.5 * (v0 * v0 + vf * vf);
-  // at the boundary dq = direct-ramp distance, x = m^2: the direct ramp, even when m < 0
-  double vp = (m < 0 && x <= m * m * (1 + kRoundTol)) ? m : std::sqrt(std::max(x, m * m));
+  const double squares = 0.5 * (v0 * v0 + vf * vf);
+  double x = amax * dq + squares;
+  // at the boundary dq = direct-ramp distance, x = m^2: the direct ramp, even when m < 0;
+  // "at" is x's own rounding, a few ulps of its terms (1e-12 relative to m^2 took a move of
+  // 0.025 at v0 = vf = 1.6e11, amax = 1.6e11 for no move at all: found by fuzz_planners)
+  const double x_rounding = 8 * std::numeric_limits<double>::epsilon() * (std::abs(amax * dq) + squares);
+  double vp = (m < 0 && x <= m * m + x_rounding) ? m : std::sqrt(std::max(x, m * m));
   Plan p;
   if (vp <= vmax) {
     p.vc = vp;

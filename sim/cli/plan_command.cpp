@@ -37,7 +37,7 @@ constexpr double kMaxSamples = 1e7;
 struct PlanOptions {
   std::string profile;
   std::string q0, qf, v0, vf, a0, af;
-  std::string vmax, amax, jmax;
+  std::string vmax, amax, jmax, vmin, amin;
   std::optional<double> duration;
   std::string via, times, blend;
   double weight_time = 1, weight_jerk = 1e-3;
@@ -93,10 +93,10 @@ Result<JointTrajectory> plan_point_to_point(Family family, const PlanOptions& o)
     if (!*r) return r->error();
   }
   // limits: unset unless given
-  std::vector<std::optional<double>> limits[3];
-  const std::pair<const char*, const std::string*> limit_flags[3] = {
-      {"--vmax", &o.vmax}, {"--amax", &o.amax}, {"--jmax", &o.jmax}};
-  for (int k = 0; k < 3; ++k) {
+  std::vector<std::optional<double>> limits[5];
+  const std::pair<const char*, const std::string*> limit_flags[5] = {
+      {"--vmax", &o.vmax}, {"--amax", &o.amax}, {"--jmax", &o.jmax}, {"--vmin", &o.vmin}, {"--amin", &o.amin}};
+  for (int k = 0; k < 5; ++k) {
     limits[k].assign(n, std::nullopt);
     if (limit_flags[k].second->empty()) continue;
     auto v = axis_values(limit_flags[k].first, *limit_flags[k].second, n, 0);
@@ -112,7 +112,7 @@ Result<JointTrajectory> plan_point_to_point(Family family, const PlanOptions& o)
     r.vf = (*vf)[i];
     r.a0 = (*a0)[i];
     r.af = (*af)[i];
-    r.limits = {limits[0][i], limits[1][i], limits[2][i]};
+    r.limits = {limits[0][i], limits[1][i], limits[2][i], limits[3][i], limits[4][i]};
   }
   if (n == 1) {
     axes[0].duration = o.duration;
@@ -128,6 +128,10 @@ Result<JointTrajectory> plan_via(planners::PathFamily family, const PlanOptions&
   using planners::PathFamily;
   planners::ViaPoints via;
   if (o.q0.empty() || o.qf.empty()) return Error{"--q0 and --qf are required for the " + o.profile + " profile"};
+  if (!o.vmin.empty() || !o.amin.empty()) {
+    return Error{std::string(!o.vmin.empty() ? "--vmin" : "--amin") +
+                 ": asymmetric limits are taken by point-to-point scurve plans only, not through via points"};
+  }
   auto q0 = parse_list("--q0", o.q0);
   auto qf = parse_list("--qf", o.qf);
   if (!q0) return q0.error();
@@ -402,6 +406,8 @@ std::function<int()> add_plan_command(CLI::App& app) {
   plan->add_option("--vmax", o->vmax, "velocity limit(s)");
   plan->add_option("--amax", o->amax, "acceleration limit(s)");
   plan->add_option("--jmax", o->jmax, "jerk limit(s)");
+  plan->add_option("--vmin", o->vmin, "lower velocity limit(s), negative (scurve only; default -vmax)");
+  plan->add_option("--amin", o->amin, "lower acceleration limit(s), negative (scurve only; default -amax)");
   plan->add_option("--via", o->via, "interior via points for cubic_spline / lspb / bspline5 / scurve: 'q,q;q,q'");
   plan->add_option("--times", o->times, "via-point times [s], from 0, one per point including the ends");
   plan->add_option("--blend", o->blend, "LSPB blend time(s) [s]: one, or one per point");

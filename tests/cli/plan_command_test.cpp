@@ -63,6 +63,27 @@ TEST(PlanCommandTest, SCurveBetweenArbitraryStates) {
   EXPECT_NEAR(nlohmann::json::parse(r.out)["duration"].get<double>(), 3.25, 1e-12);
 }
 
+TEST(PlanCommandTest, SCurveWithAsymmetricLimits) {
+  // 10 from rest to rest under vmax = amax = jmax = 1 and amin = -0.5 (by hand): up to vmax
+  // in 2 s over 1 (jerk +1, -1 for 1 s each); down from vmax at most 0.5 deep: jerk -1 for
+  // 0.5 s, 1.5 s at -0.5, +1 for 0.5 s, 2.5 s over 1.25 (v(t) + v(2.5 - t) = 1); the cruise
+  // covers 7.75 in 7.75 s. T = 2 + 7.75 + 2.5 = 12.25 s (symmetric limits: 12 s)
+  auto r = run_command(plan("--profile scurve --q0 0 --qf 10 --vmax 1 --amax 1 --amin -0.5 --jmax 1 --json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["duration"].get<double>(), 12.25, 1e-12);
+  EXPECT_NEAR(j["phases"][5]["duration"].get<double>(), 1.5, 1e-12);  // dec-const at amin
+  // backwards, the move starts at amin: the same duration (time reversal)
+  r = run_command(plan("--profile scurve --q0 0 --qf -10 --vmax 1 --amax 1 --amin -0.5 --jmax 1 --json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NEAR(nlohmann::json::parse(r.out)["duration"].get<double>(), 12.25, 1e-12);
+  // vmin = -0.5 bounds the backward cruise: to -0.5 and back each take 2 sqrt(0.5) s (peak
+  // sqrt(0.5) < amax) over sqrt(0.5)/2, the cruise (10 - sqrt(0.5)) / 0.5: T = 20 + sqrt(2)
+  r = run_command(plan("--profile scurve --q0 0 --qf -10 --vmax 1 --vmin -0.5 --amax 1 --jmax 1 --json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NEAR(nlohmann::json::parse(r.out)["duration"].get<double>(), 20 + std::sqrt(2.0), 1e-12);
+}
+
 TEST(PlanCommandTest, PolynomialCoefficients) {
   // cubic 0 -> 1.5 in 2 s: c = [0, 0, 3h/T^2, -2h/T^3] = [0, 0, 1.125, -0.375]
   auto r = run_command(plan("--profile cubic --q0 0 --qf 1.5 --duration 2 --json"));
@@ -176,6 +197,13 @@ TEST(PlanCommandTest, BadInputIsExitTwoWithOneLineNamingTheField) {
        "trajsim plan: --shaper = 'zv': expected TYPE:FREQUENCY_HZ[:DAMPING_RATIO], e.g. zvd:9.8:0.04\n"},
       {"--profile trapezoidal --q0 0 --qf 1 --vmax 1 --amax 2 --shaper zv:5:1",
        "trajsim plan: --shaper = 'zv:5:1': damping_ratio = 1: must be in [0, 1) (a vibrating mode)\n"},
+      {"--profile quintic --q0 0 --qf 1 --vmax 1 --vmin -0.5",
+       "trajsim plan: vmin = -0.5: asymmetric limits are taken by the scurve profile only, not by the quintic "
+       "polynomial\n"},
+      {"--profile scurve --q0 0 --qf 1 --vmax 1 --amax 1 --jmax 1 --amin 0.5",
+       "trajsim plan: amin = 0.5: must be a negative finite number\n"},
+      {"--profile scurve --q0 0 --qf 1 --vmax 1 --amax 1 --jmax 1 --vmin -0.5 --vf -0.7",
+       "trajsim plan: vf = -0.7: outside [vmin, vmax] = [-0.5, 1]\n"},
       {"--profile trapezoidal --q0 0 --qf 1 --v0 0.5 --vmax 1 --amax 2 --shaper zv:5",
        "trajsim plan: --shaper: axis 0: shaping needs a move that starts and ends at rest (start velocity 0.5, "
        "end velocity 0)\n"},

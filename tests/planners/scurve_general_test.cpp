@@ -40,6 +40,7 @@ std::string describe(const StateMove& m, const KinematicLimits& l) {
   o.precision(17);
   o << "q0 " << m.q0 << " v0 " << m.v0 << " a0 " << m.a0 << " qf " << m.qf << " vf " << m.vf << " af " << m.af
     << " vmax " << l.vmax << " amax " << l.amax << " jmax " << l.jmax;
+  if (l.vmin != 0 || l.amin != 0) o << " vmin " << l.vmin << " amin " << l.amin;
   return o.str();
 }
 
@@ -202,7 +203,9 @@ struct ReferenceRow {
   double duration = 0;
 };
 
-std::vector<ReferenceRow> read_reference(const std::string& name, int axes) {
+// columns per axis: 9 (p0, v0, a0, pf, vf, af, vmax, amax, jmax) or, with asymmetric
+// limits, 11 (p0, v0, a0, pf, vf, af, vmax, vmin, amax, amin, jmax)
+std::vector<ReferenceRow> read_reference(const std::string& name, int axes, int columns = 9) {
   std::istringstream in(testing::read(std::filesystem::path(testing::source_dir()) / "tests/data/ruckig" / name));
   std::vector<ReferenceRow> rows;
   std::string line;
@@ -212,16 +215,20 @@ std::vector<ReferenceRow> read_reference(const std::string& name, int axes) {
     std::stringstream ss(line);
     std::string cell;
     while (std::getline(ss, cell, ',')) x.push_back(std::stod(cell));
-    if (x.size() != static_cast<size_t>(3 + 9 * axes)) continue;
+    if (x.size() != static_cast<size_t>(3 + columns * axes)) continue;
     ReferenceRow r;
     r.id = static_cast<int>(x[0]);
     for (int d = 0; d < axes; ++d) {
-      const double* p = &x[1 + 9 * d];
+      const double* p = &x[1 + columns * d];
       r.moves.push_back({p[0], p[1], p[2], p[3], p[4], p[5]});
-      r.limits.push_back({p[6], p[7], p[8]});
+      if (columns == 9) {
+        r.limits.push_back({p[6], p[7], p[8]});
+      } else {
+        r.limits.push_back({p[6], p[8], p[10], p[7], p[9]});
+      }
     }
-    r.result = static_cast<int>(x[1 + 9 * axes]);
-    r.duration = x[2 + 9 * axes];
+    r.result = static_cast<int>(x[1 + columns * axes]);
+    r.duration = x[2 + columns * axes];
     rows.push_back(r);
   }
   return rows;
@@ -229,8 +236,8 @@ std::vector<ReferenceRow> read_reference(const std::string& name, int axes) {
 
 // Ruckig's refusals (result -100) are targets its input validation rejects; ours must be
 // refused too, and for the same reason (the target's velocity before it beyond vmax)
-void check_reference(const std::string& name, int axes, int expected_rows, int expected_refused) {
-  const auto rows = read_reference(name, axes);
+void check_reference(const std::string& name, int axes, int expected_rows, int expected_refused, int columns = 9) {
+  const auto rows = read_reference(name, axes, columns);
   ASSERT_EQ(static_cast<int>(rows.size()), expected_rows) << name;
   int refused = 0;
   double max_rel = 0;
@@ -256,6 +263,8 @@ void check_reference(const std::string& name, int axes, int expected_rows, int e
       r.vf = row.moves[d].vf;
       r.af = row.moves[d].af;
       r.limits = {row.limits[d].vmax, row.limits[d].amax, row.limits[d].jmax};
+      if (row.limits[d].vmin != 0) r.limits.vmin = row.limits[d].vmin;
+      if (row.limits[d].amin != 0) r.limits.amin = row.limits[d].amin;
       requests.push_back(r);
     }
     ASSERT_EQ(ours_refused, row.result != 0) << name << " case " << row.id;
@@ -275,8 +284,10 @@ void check_reference(const std::string& name, int axes, int expected_rows, int e
       const State e = sync->axis(d).end_state();
       const double qs = 1 + std::abs(requests[d].qf) + *requests[d].limits.vmax * sync->duration();
       EXPECT_NEAR(e.q, requests[d].qf, kPlannerTol * qs) << name << " case " << row.id << " axis " << d;
-      EXPECT_NEAR(e.v, requests[d].vf, kPlannerTol * *requests[d].limits.vmax) << name << " case " << row.id;
-      EXPECT_NEAR(e.a, requests[d].af, kPlannerTol * *requests[d].limits.amax) << name << " case " << row.id;
+      const double vs = std::max(*requests[d].limits.vmax, -requests[d].limits.vmin.value_or(0));
+      const double as = std::max(*requests[d].limits.amax, -requests[d].limits.amin.value_or(0));
+      EXPECT_NEAR(e.v, requests[d].vf, kPlannerTol * vs) << name << " case " << row.id;
+      EXPECT_NEAR(e.a, requests[d].af, kPlannerTol * as) << name << " case " << row.id;
     }
   }
   EXPECT_EQ(refused, expected_refused) << name;
@@ -294,6 +305,17 @@ TEST(SCurveGeneralReference, SixAxisSynchronizedDurationsEqualRuckigs) {
   check_reference("ruckig_general_6axis_sample.csv", 6, 100, 3);
 }
 
+TEST(SCurveGeneralReference, AsymmetricLimitsOneAxisDurationsEqualRuckigs) {
+  // 1000 problems with vmin != -vmax and amin != -amax, made by gen_asym.cpp beside the data
+  // (README there); 5 targets Ruckig refuses
+  check_reference("ruckig_asymmetric_1axis.csv", 1, 1000, 5, 11);
+}
+
+TEST(SCurveGeneralReference, AsymmetricLimitsSixAxisSynchronizedDurationsEqualRuckigs) {
+  // 200 problems, 4 with a target Ruckig refuses
+  check_reference("ruckig_asymmetric_6axis.csv", 6, 200, 4, 11);
+}
+
 // ---- properties ----
 
 // a random problem: limits over a decade each, positions within +-2, 15% of the starts
@@ -303,21 +325,41 @@ struct Problem {
   KinematicLimits l;
 };
 
-Problem random_problem(std::mt19937_64& rng) {
+// With `asymmetric`, the minima are -vmax and -amax times a factor log-uniform in [1/4, 4]
+// each, and the states are drawn within [vmin, vmax] and [amin, amax].
+Problem random_problem(std::mt19937_64& rng, bool asymmetric = false) {
   std::uniform_real_distribution<double> u(0, 1);
-  auto sym = [&](double x) { return (2 * u(rng) - 1) * x; };
   Problem p;
   p.l = {0.3 * std::pow(10, u(rng)), 1 * std::pow(10, u(rng)), 5 * std::pow(10, 1.3 * u(rng))};
-  p.m.q0 = sym(2);
-  p.m.qf = sym(2);
-  p.m.v0 = sym(p.l.vmax);
-  p.m.a0 = sym(p.l.amax);
+  if (asymmetric) {
+    p.l.vmin = -p.l.vmax * std::pow(4, 2 * u(rng) - 1);
+    p.l.amin = -p.l.amax * std::pow(4, 2 * u(rng) - 1);
+  }
+  const double vlo = p.l.v_lower(), alo = p.l.a_lower();
+  // (symmetric: (2u - 1) x, bit for bit the generator before the minima)
+  auto in_range = [&](double lo, double hi) {
+    const double x = u(rng);
+    return asymmetric ? lo + (hi - lo) * x : (2 * x - 1) * hi;
+  };
+  auto in_v = [&] { return in_range(vlo, p.l.vmax); };
+  auto in_a = [&] { return in_range(alo, p.l.amax); };
+  p.m.q0 = 4 * u(rng) - 2;
+  p.m.qf = 4 * u(rng) - 2;
+  p.m.v0 = in_v();
+  p.m.a0 = in_a();
+  // (the draws in the order of the symmetric generator before the minima, as GCC evaluated
+  // its copysign(limit (1 + 0.5 u), 2 u - 1), the sign first: its seeds' figures below stay
+  // reproducible)
   const double outside = u(rng);
-  if (outside < 0.075) p.m.v0 = std::copysign(p.l.vmax * (1 + 0.5 * u(rng)), sym(1));
-  if (outside >= 0.075 && outside < 0.15) p.m.a0 = std::copysign(p.l.amax * (1 + 0.5 * u(rng)), sym(1));
+  auto beyond = [&](double hi, double lo) {
+    const bool up = 2 * u(rng) - 1 >= 0;
+    return (up ? hi : lo) * (1 + 0.5 * u(rng));
+  };
+  if (outside < 0.075) p.m.v0 = beyond(p.l.vmax, vlo);
+  if (outside >= 0.075 && outside < 0.15) p.m.a0 = beyond(p.l.amax, alo);
   const int kind = static_cast<int>(4 * u(rng));
-  p.m.vf = kind == 0 ? 0.0 : sym(p.l.vmax);
-  p.m.af = kind <= 1 ? 0.0 : sym(p.l.amax);
+  p.m.vf = kind == 0 ? 0.0 : in_v();
+  p.m.af = kind <= 1 ? 0.0 : in_a();
   if (kind == 3) p.m.v0 = p.m.a0 = 0;  // from rest to a moving target
   return p;
 }
@@ -328,18 +370,19 @@ Problem random_problem(std::mt19937_64& rng) {
 // zero, whatever the jerk); from the brake's end, what is left of the violation only
 // shrinks (monotone return) and the limits then hold
 ::testing::AssertionResult limits_and_continuity(const PhaseProfile& p, const KinematicLimits& l) {
-  const double vtol = kPlannerTol * l.vmax, atol = kPlannerTol * l.amax;
+  const double vlo = l.v_lower(), alo = l.a_lower();
+  const double vtol = kPlannerTol * std::max(l.vmax, -vlo), atol = kPlannerTol * std::max(l.amax, -alo);
   for (int k = 0; k < p.brake_phases; ++k) {
     const bool full_jerk = std::abs(std::abs(p.j[k]) - l.jmax) <= 1e-12 * l.jmax;
-    const bool held = p.j[k] == 0 && std::abs(std::abs(p.b[k].a) - l.amax) <= atol;
+    const bool held = p.j[k] == 0 && (std::abs(p.b[k].a - l.amax) <= atol || std::abs(p.b[k].a - alo) <= atol);
     if (!full_jerk && !held) return ::testing::AssertionFailure() << "brake phase " << k << " not at full effort";
   }
   // the allowance beyond each limit, on each side (a violation never switches sides)
   const State& braked = p.b[p.brake_phases];
-  double v_over = std::max(0.0, braked.v - l.vmax), v_under = std::max(0.0, -braked.v - l.vmax);
-  double a_over = std::max(0.0, braked.a - l.amax), a_under = std::max(0.0, -braked.a - l.amax);
+  double v_over = std::max(0.0, braked.v - l.vmax), v_under = std::max(0.0, vlo - braked.v);
+  double a_over = std::max(0.0, braked.a - l.amax), a_under = std::max(0.0, alo - braked.a);
   auto check = [&](double v, double a, double t) -> ::testing::AssertionResult {
-    const double vo = v - l.vmax, vu = -v - l.vmax, ao = a - l.amax, au = -a - l.amax;
+    const double vo = v - l.vmax, vu = vlo - v, ao = a - l.amax, au = alo - a;
     if (vo > v_over + vtol || vu > v_under + vtol)
       return ::testing::AssertionFailure() << "v = " << v << " at t = " << t;
     if (ao > a_over + atol || au > a_under + atol)
@@ -365,7 +408,7 @@ Problem random_problem(std::mt19937_64& rng) {
     const double tau = p.t[k];
     const State e{s.q + tau * (s.v + tau * (s.a / 2 + tau * p.j[k] / 6)), s.v + tau * (s.a + tau * p.j[k] / 2), a1, 0};
     const State& n = p.b[k + 1];
-    const double qs = 1 + std::abs(s.q) + l.vmax * p.duration();
+    const double qs = 1 + std::abs(s.q) + std::max(l.vmax, -vlo) * p.duration();
     if (std::abs(e.q - n.q) > kPlannerTol * qs || std::abs(e.v - n.v) > vtol || std::abs(e.a - n.a) > atol) {
       return ::testing::AssertionFailure() << "discontinuity after phase " << k;
     }
@@ -375,28 +418,37 @@ Problem random_problem(std::mt19937_64& rng) {
 }
 
 ::testing::AssertionResult meets(const PhaseProfile& p, const StateMove& m, const KinematicLimits& l, double T) {
-  const double qs = 1 + std::abs(m.q0) + std::abs(m.qf) + l.vmax * T;
+  const double vs = std::max(l.vmax, -l.v_lower()), as = std::max(l.amax, -l.a_lower());
+  const double qs = 1 + std::abs(m.q0) + std::abs(m.qf) + vs * T;
   const State s = p.at(0), e = p.at(T);
   if (std::abs(p.duration() - T) > kPlannerTol * std::max(1.0, T)) {
     return ::testing::AssertionFailure() << "duration " << p.duration() << " for " << T;
   }
-  if (std::abs(s.q - m.q0) > kPlannerTol * qs || std::abs(s.v - m.v0) > kPlannerTol * l.vmax ||
-      std::abs(s.a - m.a0) > kPlannerTol * l.amax) {
+  if (std::abs(s.q - m.q0) > kPlannerTol * qs || std::abs(s.v - m.v0) > kPlannerTol * vs ||
+      std::abs(s.a - m.a0) > kPlannerTol * as) {
     return ::testing::AssertionFailure() << "start state missed";
   }
-  if (std::abs(e.q - m.qf) > kPlannerTol * qs || std::abs(e.v - m.vf) > kPlannerTol * l.vmax ||
-      std::abs(e.a - m.af) > kPlannerTol * l.amax) {
+  if (std::abs(e.q - m.qf) > kPlannerTol * qs || std::abs(e.v - m.vf) > kPlannerTol * vs ||
+      std::abs(e.a - m.af) > kPlannerTol * as) {
     return ::testing::AssertionFailure() << "end state missed: q " << e.q << " v " << e.v << " a " << e.a;
   }
   return limits_and_continuity(p, l);
 }
 
-TEST(SCurveGeneralProperty, RandomMoves) {
-  std::mt19937_64 rng(testing::test_seed());
-  const int n = testing::test_cases();
+// every random move: the time-optimal plan meets its states and limits, no shorter profile
+// and none inside a blocked interval exists, and fits at allowed durations do as well
+struct RandomMoveCounts {
   int refused = 0, with_blocked = 0, fits = 0, fit_failures = 0, braked = 0;
+};
+
+void check_random_moves(std::mt19937_64& rng, int n, bool asymmetric, RandomMoveCounts& counts) {
+  int& refused = counts.refused;
+  int& with_blocked = counts.with_blocked;
+  int& fits = counts.fits;
+  int& fit_failures = counts.fit_failures;
+  int& braked = counts.braked;
   for (int i = 0; i < n; ++i) {
-    const Problem pb = random_problem(rng);
+    const Problem pb = random_problem(rng, asymmetric);
     const StateMove& m = pb.m;
     const KinematicLimits& l = pb.l;
     auto plan = plan_jerk_limited(m, l);
@@ -435,17 +487,69 @@ TEST(SCurveGeneralProperty, RandomMoves) {
       ASSERT_TRUE(meets(*f, m, l, T)) << "fitted to " << T << ": " << describe(m, l);
     }
   }
-  std::printf(
-      "%d random moves: %d refused (target beyond the limits), %d braked, %d with a blocked interval; "
-      "%d fits, %d not found\n",
-      n, refused, braked, with_blocked, fits, fit_failures);
-  // the fitting cases are not proven complete. Seed 20261212, 10^6 moves: 115 misses in
-  // 4,717,204 fits before the cases with peaks held at the limit, 0 since; seed 1: 0 of
-  // 4,715,753; seed 2: 1 of 4,714,300 (a start beyond vmax, fitted at t_min (1 + 1e-6)).
-  // More than one in 10^6 is a regression
-  EXPECT_LE(fit_failures, fits / 1000000);
-  EXPECT_LT(refused, n / 2);
 }
+
+// check_random_moves over n moves, its counts printed; more than one fit in 10^6 not found
+// is a regression (the fitting cases are not proven complete)
+void check_and_count(std::mt19937_64& rng, int n, bool asymmetric) {
+  RandomMoveCounts c;
+  check_random_moves(rng, n, asymmetric, c);
+  std::printf(
+      "%d random moves%s: %d refused (target beyond the limits), %d braked, %d with a blocked interval; "
+      "%d fits, %d not found\n",
+      n, asymmetric ? " (asymmetric limits)" : "", c.refused, c.braked, c.with_blocked, c.fits, c.fit_failures);
+  EXPECT_LE(c.fit_failures, c.fits / 1000000);
+  EXPECT_LT(c.refused, n / 2);
+}
+
+TEST(SCurveGeneralProperty, RandomMoves) {
+  // Seed 20261212, 10^6 moves: 115 misses in 4,717,204 fits before the cases with peaks held
+  // at the limit, 0 since; seed 1: 0 of 4,715,753; seed 2: 1 of 4,714,300 (a start beyond
+  // vmax, fitted at t_min (1 + 1e-6))
+  std::mt19937_64 rng(testing::test_seed());
+  check_and_count(rng, testing::test_cases(), false);
+}
+
+TEST(SCurveGeneralProperty, RandomMovesWithAsymmetricLimits) {
+  // the same checks with vmin != -vmax and amin != -amax (a factor in [1/4, 4] each); the
+  // limits checked are the asymmetric ones, on both sides. Seed 20261212, 10^6 moves:
+  // 4,609,514 fits, 0 not found
+  std::mt19937_64 rng(testing::test_seed() + 11);
+  check_and_count(rng, testing::test_cases(), true);
+}
+
+TEST(SCurveGeneralProperty, MirroredAsymmetricMoveTakesTheSameDurations) {
+  // an independent path through the solver: the mirror image of a move (every state negated,
+  // vmax <-> -vmin and amax <-> -amin) takes the same durations, though it is normalized by
+  // the other acceleration limit and its brake and cases run in the other direction
+  std::mt19937_64 rng(testing::test_seed() + 13);
+  const int n = testing::test_cases();
+  double worst = 0;
+  int compared = 0;
+  for (int i = 0; i < n; ++i) {
+    const Problem pb = random_problem(rng, true);
+    const StateMove& m = pb.m;
+    const KinematicLimits& l = pb.l;
+    const StateMove mm{-m.q0, -m.v0, -m.a0, -m.qf, -m.vf, -m.af};
+    const KinematicLimits ml{-l.vmin, -l.amin, l.jmax, -l.vmax, -l.amax};
+    auto p = plan_jerk_limited(m, l), q = plan_jerk_limited(mm, ml);
+    ASSERT_EQ(static_cast<bool>(p), static_cast<bool>(q)) << describe(m, l);
+    if (!p) continue;
+    ++compared;
+    const DurationSet &a = p->durations, &b = q->durations;
+    const double rel = std::abs(a.t_min - b.t_min) / a.t_min;
+    worst = std::max(worst, rel);
+    ASSERT_LE(rel, kPlannerTol) << describe(m, l);
+    ASSERT_EQ(a.blocked_count, b.blocked_count) << describe(m, l);
+    for (int k = 0; k < a.blocked_count; ++k) {
+      for (int e = 0; e < 2; ++e) ASSERT_NEAR(a.blocked[k][e], b.blocked[k][e], kPlannerTol * a.blocked[k][e]);
+    }
+  }
+  std::printf("%d asymmetric moves and their mirror images: durations within %.3g (relative)\n", compared, worst);
+}
+
+// each move fitted at 64 durations over [t_min, 1.25 t_min] and past each blocked interval
+void check_dense_fits(std::mt19937_64& rng, int n, bool asymmetric);
 
 TEST(SCurveGeneralProperty, EveryAllowedDurationFitsOnADenseGrid) {
   // the fits above are tried at five durations per move; the gaps the via-point S-curve found
@@ -456,9 +560,22 @@ TEST(SCurveGeneralProperty, EveryAllowedDurationFitsOnADenseGrid) {
   // S-curve hit a gap of 0.6706-0.6885 s in one move
   std::mt19937_64 rng(testing::test_seed() + 7);
   const int n = std::max(1, testing::test_cases() / 10);
+  check_dense_fits(rng, n, false);
+}
+
+TEST(SCurveGeneralProperty, EveryAllowedDurationFitsOnADenseGridWithAsymmetricLimits) {
+  // the same with asymmetric limits. Measured at TRAJSIM_TEST_CASES=10^6 (10^5 moves):
+  // 5,935,150 fits, 0 not found (with the random draws in another order, 4 of 5,935,707 had
+  // no profile before the cases with a plateau beside one held at the limit)
+  std::mt19937_64 rng(testing::test_seed() + 17);
+  const int n = std::max(1, testing::test_cases() / 10);
+  check_dense_fits(rng, n, true);
+}
+
+void check_dense_fits(std::mt19937_64& rng, int n, bool asymmetric) {
   long fits = 0, failures = 0;
   for (int i = 0; i < n; ++i) {
-    const Problem pb = random_problem(rng);
+    const Problem pb = random_problem(rng, asymmetric);
     auto plan = plan_jerk_limited(pb.m, pb.l);
     if (!plan) continue;
     const DurationSet& d = plan->durations;
@@ -479,7 +596,8 @@ TEST(SCurveGeneralProperty, EveryAllowedDurationFitsOnADenseGrid) {
       }
     }
   }
-  std::printf("%d moves, %ld fits on the dense grid, %ld not found\n", n, fits, failures);
+  std::printf("%d moves%s, %ld fits on the dense grid, %ld not found\n", n, asymmetric ? " (asymmetric limits)" : "",
+              fits, failures);
   EXPECT_EQ(failures, 0);
 }
 

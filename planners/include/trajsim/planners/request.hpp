@@ -12,6 +12,10 @@ struct Limits {
   std::optional<double> vmax;  //!< velocity limit, per [s]
   std::optional<double> amax;  //!< acceleration limit, per [s^2]
   std::optional<double> jmax;  //!< jerk limit, per [s^3]
+  /// lower limits, negative (vmin <= v, amin <= a); unset: -vmax and -amax. Asymmetric
+  /// limits are taken by the scurve family; the others refuse them.
+  std::optional<double> vmin = std::nullopt;
+  std::optional<double> amin = std::nullopt;  //!< (see vmin)
 };
 
 /// One axis' move. Units are the axis' own ([m] or [rad]) per [s^k].

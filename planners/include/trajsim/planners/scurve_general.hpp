@@ -1,17 +1,20 @@
 // Jerk-limited (third-order) moves between arbitrary states of one axis: start (q0, v0, a0),
-// target (qf, vf, af), symmetric limits vmax, amax, jmax. (Second order: trapezoidal.hpp.)
+// target (qf, vf, af), limits vmax, amax, jmax with optional asymmetric minima vmin, amin.
+// (Second order: trapezoidal.hpp.)
 //
-// Time-optimal moves. A start state outside the limits (|v0| > vmax, |a0| > amax, or a
-// velocity that will overshoot vmax whatever the jerk: a0 > 0 and v0 + a0^2/(2 jmax) > vmax)
+// Time-optimal moves. A start state outside the limits (v0 or a0 beyond a limit, or a
+// velocity that will overshoot vmax whatever the jerk: a0 > 0 and v0 + a0^2/(2 jmax) > vmax,
+// or the mirror image below vmin)
 // is first brought back into them by a brake of at most two phases at full jerk and full
 // acceleration toward the limit (the brake Ruckig uses: along it the violation decreases
 // monotonically, and it is the fastest way back inside); from the braked state the move is
 // time-optimal. Within the limits the time-optimal profile is, in one of the two directions
 // (jerk sign s = +1 or -1), one of
-//   - a cruise at v = s vmax: the time-optimal velocity change to (s vmax, 0), the cruise, the
-//     time-optimal velocity change from there to (vf, af);
-//   - jerk s, -s, s with the first and last plateaus of zero jerk (at a = s amax and
-//     a = -s amax) present or not: the four cases "none", "acc0", "acc1", "acc0_acc1". With
+//   - a cruise at v = vmax (s = +1) or vmin (s = -1): the time-optimal velocity change to
+//     (vmax, 0), the cruise, the time-optimal velocity change from there to (vf, af);
+//   - jerk s, -s, s with the first and last plateaus of zero jerk (at a = amax and a = amin
+//     for s = +1, the other way round for s = -1) present or not: the four cases "none",
+//     "acc0", "acc1", "acc0_acc1". With
 //     the time-optimal jerk switching at most twice (Pontryagin: the jerk's switching function
 //     is a quadratic in t between constraint arcs), this is every profile without a cruise.
 // Each case's unknown phase length is a root of a quartic (or a quadratic for acc0_acc1),
@@ -30,10 +33,13 @@
 // plateaus of zero jerk below the limits (one plateau, two equal ones, or one at the limit
 // and the other free); jerk s, -s, s, -s without plateaus (between an extremal profile of
 // one direction and one of the other), or with its first or last peak held at the limit; a
-// start or end plateau below a0 or af. Each has one unknown, a root of a quadratic or of an
+// start or end plateau below a0 or af; a plateau at the limit beside one below it, on the
+// same side of the jerk's switch. Each has one unknown, a root of a quadratic or of an
 // equation sampled and bisected on a bracket.
-// Coverage, measured (not proven): 165,243 fits of 20,000 random moves at allowed durations
-// found 165,233 profiles; the 10 others are reported as an error naming the duration.
+// Coverage, measured (not proven; tests/planners/scurve_general_test.cpp): of 10^6 random
+// moves, 4,717,204 fits at allowed durations (symmetric limits) and 4,609,514 (asymmetric)
+// all found a profile, and so did 6,070,773 and 5,935,150 fits on a dense grid of durations
+// just above t_min; a miss is reported as an error naming the duration.
 //
 // After the end. A profile holds its end state: q, v and a as at the target, jerk 0 (as
 // Profile does). A non-zero target velocity or acceleration is not integrated on: the move
@@ -49,11 +55,17 @@
 
 namespace trajsim::planners {
 
-/// Symmetric limits of one axis (all positive): |v| <= vmax, |a| <= amax, |j| <= jmax.
+/// Limits of one axis: vmin <= v <= vmax, amin <= a <= amax, |j| <= jmax. The maxima are
+/// positive, the minima negative; a minimum left at 0 is the negative maximum (symmetric
+/// limits, the usual case).
 struct KinematicLimits {
   double vmax = 0;  //!< velocity limit, per [s]
   double amax = 0;  //!< acceleration limit, per [s^2]
   double jmax = 0;  //!< jerk limit, per [s^3] (unused by second-order moves)
+  double vmin = 0;  //!< lower velocity limit (< 0), per [s]; 0: -vmax
+  double amin = 0;  //!< lower acceleration limit (< 0), per [s^2]; 0: -amax
+  double v_lower() const { return vmin < 0 ? vmin : -vmax; }
+  double a_lower() const { return amin < 0 ? amin : -amax; }
 };
 
 /// One axis' move between two states: start (q0, v0, a0), target (qf, vf, af).
