@@ -103,8 +103,11 @@ if(TRAJSIM_BUILD_SIM)
     set_source_files_properties(campaign/src/parallel_sweep.cpp
       PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link SKIP_PRECOMPILE_HEADERS ON)
   endif()
-  trajsim_add_area(render SOURCES renderer.cpp video.cpp plots.cpp report.cpp render_run.cpp advantage_map.cpp
-    PUBLIC trajsim::records trajsim::model PRIVATE trajsim::io PkgConfig::OSMESA ZLIB::ZLIB)
+  # OSMesa is loaded at run time by the first renderer (render/src/osmesa_api.hpp): its headers
+  # only at build time, so that no other command maps it (and LLVM) at start-up
+  trajsim_add_area(render SOURCES renderer.cpp osmesa_api.cpp video.cpp plots.cpp report.cpp render_run.cpp
+    advantage_map.cpp PUBLIC trajsim::records trajsim::model PRIVATE trajsim::io ZLIB::ZLIB ${CMAKE_DL_LIBS})
+  target_include_directories(trajsim_render PRIVATE ${OSMESA_INCLUDE_DIRS})
 
   # the headers nearly every source includes, parsed once per area instead of once per file
   foreach(area model physics records campaign render)

@@ -1,10 +1,27 @@
 // trajsim: physics validation of robot motion profiles. The executable only
 // parses the command line and calls the libraries.
+//
+// Two executables are built from this file (sim/cli/CMakeLists.txt): `trajsim`, which links
+// the planners only and runs `plan`, `ik` and `--version` itself, and `trajsim-sim` beside
+// it, which has every command and the simulation's libraries (MuJoCo, HDF5, assimp, OpenSSL:
+// ~30 M instructions of symbol relocation at each start). `trajsim` hands every other
+// command line to `trajsim-sim` unchanged (execv: same process, arguments, exit status and
+// signals), so the calculator starts in a few milliseconds and the simulation commands at
+// the cost of what they use.
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <functional>
 #include <map>
+#include <string>
+#include <string_view>
+#ifdef TRAJSIM_SIM_EXECUTABLE
+#include <unistd.h>
+
+#include <climits>
+#endif
 
 #include "cli_util.hpp"
 #include "trajsim/io/text.hpp"
@@ -21,7 +38,45 @@
 #include "tune_command.hpp"
 #endif
 
+#ifdef TRAJSIM_SIM_EXECUTABLE
+namespace {
+
+// whether this executable runs the command line itself: its command (the first argument
+// that is not a flag) is plan or ik, or it is just --version; everything else, --help
+// included (it lists every command), is trajsim-sim's
+bool runs_here(int argc, char** argv) {
+  if (argc == 2 && std::string_view(argv[1]) == "--version") return true;
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view a = argv[i];
+    if (!a.empty() && a[0] == '-') return false;  // a top-level flag before the command
+    return a == "plan" || a == "ik";
+  }
+  return false;
+}
+
+// execs trajsim-sim from this executable's own directory; returns only on failure
+int hand_over(char** argv) {
+  char self[PATH_MAX];
+  const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+  std::string path;
+  if (n > 0) {
+    path.assign(self, static_cast<size_t>(n));
+    path.erase(path.find_last_of('/') + 1);
+  }
+  path += TRAJSIM_SIM_EXECUTABLE;
+  execv(path.c_str(), argv);
+  std::fprintf(stderr, "trajsim: cannot start %s (the simulation commands' executable): %s\n", path.c_str(),
+               std::strerror(errno));
+  return trajsim::cli::kExitInternal;
+}
+
+}  // namespace
+#endif
+
 int main(int argc, char** argv) {
+#ifdef TRAJSIM_SIM_EXECUTABLE
+  if (!runs_here(argc, argv)) return hand_over(argv);
+#endif
   CLI::App app{"trajsim: plan motion profiles and check them in physics"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("trajsim ") + trajsim::kTrajsimVersion);

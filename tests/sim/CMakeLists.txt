@@ -65,6 +65,12 @@ trajsim_sim_test(render render_run_test LIBS trajsim::render trajsim::campaign L
 trajsim_sim_test(render plots_test LIBS trajsim::render LABEL render)
 trajsim_sim_test(render advantage_map_test LIBS trajsim::render LABEL unit)
 trajsim_sim_test(render report_test LIBS trajsim::render trajsim::campaign LABEL render)
+# the run-time loader of OSMesa, through its internal header; and the executable's links (ldd)
+trajsim_sim_test(render osmesa_api_test LIBS trajsim::render LABEL render)
+target_include_directories(osmesa_api_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/render/src ${OSMESA_INCLUDE_DIRS})
+target_compile_definitions(osmesa_api_test PRIVATE TRAJSIM_BIN="$<TARGET_FILE:trajsim>"
+  TRAJSIM_SIM_BIN="$<TARGET_FILE:trajsim-sim>")
+add_dependencies(osmesa_api_test trajsim)
 
 # the sanitizer build (tools/sanitize.sh) leaves out the tests that exercise OSMesa's
 # llvmpipe, ffmpeg, gnuplot and chromium (code not ours, many times slower under ASan); they
@@ -73,7 +79,8 @@ trajsim_sim_test(render report_test LIBS trajsim::render trajsim::campaign LABEL
 # in the normal build, several times that instrumented); the runner and controller tests and
 # the CLI tests (run, compare, check, sweep end to end) still drive that code under ASan
 if(TRAJSIM_SANITIZE)
-  set_target_properties(renderer_test video_test render_run_test plots_test report_test PROPERTIES EXCLUDE_FROM_ALL ON)
+  set_target_properties(renderer_test video_test render_run_test plots_test report_test osmesa_api_test
+                        PROPERTIES EXCLUDE_FROM_ALL ON)
   set_target_properties(modal_test oscillator_test compliance_test run_scenario_test compare_test parallel_sweep_test
                         tune_test PROPERTIES EXCLUDE_FROM_ALL ON)
 endif()

@@ -1,7 +1,5 @@
 #include "trajsim/render/renderer.hpp"
 
-#include <GL/osmesa.h>
-// after osmesa.h, which includes GL/gl.h
 #include <GL/gl.h>
 
 #include <Eigen/Geometry>
@@ -10,6 +8,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "osmesa_api.hpp"
 #include "trajsim/model/robot.hpp"
 
 namespace trajsim::sim {
@@ -28,6 +27,7 @@ struct ModelDeleter {
 
 struct Renderer::State {
   RendererOptions options;
+  const gl::Api* gl = nullptr;  // OSMesa, loaded with the first renderer (osmesa_api.hpp)
   OSMesaContext osmesa = nullptr;
   std::vector<GLubyte> window;  // the OSMesa colour buffer (unused: we draw offscreen)
   std::unique_ptr<mjModel, ModelDeleter> model;
@@ -42,15 +42,15 @@ struct Renderer::State {
   mjvGLCamera last_camera{};
 
   ~State() {
-    if (osmesa) OSMesaMakeCurrent(osmesa, window.data(), GL_UNSIGNED_BYTE, options.width, options.height);
+    if (osmesa) gl->MakeCurrent(osmesa, window.data(), GL_UNSIGNED_BYTE, options.width, options.height);
     if (context_made) mjr_freeContext(&context);
     if (scene_made) mjv_freeScene(&scene);
-    if (osmesa) OSMesaDestroyContext(osmesa);
+    if (osmesa) gl->DestroyContext(osmesa);
   }
 
   bool make_current() {
-    if (OSMesaGetCurrentContext() == osmesa) return true;
-    return OSMesaMakeCurrent(osmesa, window.data(), GL_UNSIGNED_BYTE, options.width, options.height);
+    if (gl->GetCurrentContext() == osmesa) return true;
+    return gl->MakeCurrent(osmesa, window.data(), GL_UNSIGNED_BYTE, options.width, options.height);
   }
 
   // the model's size, for the floor and the light
@@ -82,7 +82,11 @@ Result<std::unique_ptr<Renderer>> Renderer::create(const mjModel* model, const R
   s->options = options;
 
   // the OSMesa context and its (small, unused) window buffer
-  s->osmesa = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+  std::string load_error;
+  s->gl = gl::api(load_error);
+  if (!s->gl) return Error{load_error};
+  const gl::Api* gl = s->gl;
+  s->osmesa = gl->CreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
   if (!s->osmesa) return Error{"renderer: cannot create an OSMesa context (is libOSMesa from Mesa installed?)"};
   s->window.resize(4 * static_cast<std::size_t>(options.width) * options.height);
   if (!s->make_current()) return Error{"renderer: cannot make the OSMesa context current"};
@@ -200,39 +204,40 @@ void Renderer::State::add_traces(std::span<const Trace> traces) {
 void Renderer::State::draw_background() const {
   const Rgba& top = options.background_top;
   const Rgba& bottom = options.background_bottom;
-  glPushAttrib(GL_ALL_ATTRIB_BITS);
-  glMatrixMode(GL_PROJECTION);
-  glPushMatrix();
-  glLoadIdentity();
-  glMatrixMode(GL_MODELVIEW);
-  glPushMatrix();
-  glLoadIdentity();
-  glViewport(0, 0, options.width, options.height);
-  glDepthRange(0, 1);
-  glDisable(GL_LIGHTING);
-  glDisable(GL_TEXTURE_2D);
-  glDisable(GL_BLEND);
-  glDisable(GL_FOG);
-  glDisable(GL_CULL_FACE);
-  glDisable(GL_STENCIL_TEST);
-  glDisable(GL_SCISSOR_TEST);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LEQUAL);
-  glDepthMask(GL_FALSE);
-  glShadeModel(GL_SMOOTH);
-  glBegin(GL_QUADS);
-  glColor3f(bottom[0], bottom[1], bottom[2]);
-  glVertex3f(-1, -1, 1);
-  glVertex3f(1, -1, 1);
-  glColor3f(top[0], top[1], top[2]);
-  glVertex3f(1, 1, 1);
-  glVertex3f(-1, 1, 1);
-  glEnd();
-  glMatrixMode(GL_MODELVIEW);
-  glPopMatrix();
-  glMatrixMode(GL_PROJECTION);
-  glPopMatrix();
-  glPopAttrib();
+  const gl::Api& g = *gl;
+  g.PushAttrib(GL_ALL_ATTRIB_BITS);
+  g.MatrixMode(GL_PROJECTION);
+  g.PushMatrix();
+  g.LoadIdentity();
+  g.MatrixMode(GL_MODELVIEW);
+  g.PushMatrix();
+  g.LoadIdentity();
+  g.Viewport(0, 0, options.width, options.height);
+  g.DepthRange(0, 1);
+  g.Disable(GL_LIGHTING);
+  g.Disable(GL_TEXTURE_2D);
+  g.Disable(GL_BLEND);
+  g.Disable(GL_FOG);
+  g.Disable(GL_CULL_FACE);
+  g.Disable(GL_STENCIL_TEST);
+  g.Disable(GL_SCISSOR_TEST);
+  g.Enable(GL_DEPTH_TEST);
+  g.DepthFunc(GL_LEQUAL);
+  g.DepthMask(GL_FALSE);
+  g.ShadeModel(GL_SMOOTH);
+  g.Begin(GL_QUADS);
+  g.Color3f(bottom[0], bottom[1], bottom[2]);
+  g.Vertex3f(-1, -1, 1);
+  g.Vertex3f(1, -1, 1);
+  g.Color3f(top[0], top[1], top[2]);
+  g.Vertex3f(1, 1, 1);
+  g.Vertex3f(-1, 1, 1);
+  g.End();
+  g.MatrixMode(GL_MODELVIEW);
+  g.PopMatrix();
+  g.MatrixMode(GL_PROJECTION);
+  g.PopMatrix();
+  g.PopAttrib();
 }
 
 const Image& Renderer::render(std::span<const double> qpos, const View& view, const Decorations& deco) {
