@@ -236,26 +236,35 @@ nlohmann::ordered_json axis_json(const Profile& p, const std::string& profile) {
   return j;
 }
 
+// a number of the text table: 12 significant digits, so that rounding does not show
+// (1.8749999999998108 is 1.875; --json keeps every digit)
+std::string shown(double x) {
+  if (x == 0) return "0";  // (also -0)
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.12g", x);
+  return buf;
+}
+
 void print_table(const JointTrajectory& traj, const std::string& profile) {
-  std::printf("%s: duration %s s\n", profile.c_str(), format_number(traj.duration()).c_str());
+  std::printf("%s: duration %s s\n", profile.c_str(), shown(traj.duration()).c_str());
   for (size_t i = 0; i < traj.size(); ++i) {
     const Profile& p = traj.axis(i);
     const auto pk = p.peaks();
     if (traj.size() > 1) std::printf("\naxis %zu\n", i);
-    std::printf("  peak |v| %-14s |a| %-14s |j| %s\n", format_number(pk.velocity).c_str(),
-                format_number(pk.acceleration).c_str(), format_number(pk.jerk).c_str());
+    std::printf("  peak |v| %-14s |a| %-14s |j| %s\n", shown(pk.velocity).c_str(), shown(pk.acceleration).c_str(),
+                shown(pk.jerk).c_str());
     if (const double step = largest_acceleration_step(p); step > 0) {
       std::printf("  largest acceleration step %s (a jerk impulse; |j| is the peak between the steps)\n",
-                  format_number(step).c_str());
+                  shown(step).c_str());
     }
     std::printf("  %-14s %-22s %-22s\n", "phase", "start [s]", "duration [s]");
     for (const auto& s : p.segments()) {
-      std::printf("  %-14s %-22s %-22s\n", s.name, format_number(s.start).c_str(), format_number(s.duration).c_str());
+      std::printf("  %-14s %-22s %-22s\n", s.name, shown(s.start).c_str(), shown(s.duration).c_str());
     }
     if (int deg = degree_of(profile)) {
       std::printf("  coefficients (q(t) = c0 + c1 t + ...):\n");
       const auto c = planners::polynomial_coefficients(p, deg);
-      for (size_t k = 0; k < c.size(); ++k) std::printf("    c%zu = %s\n", k, format_number(c[k]).c_str());
+      for (size_t k = 0; k < c.size(); ++k) std::printf("    c%zu = %s\n", k, shown(c[k]).c_str());
     }
   }
 }
@@ -279,8 +288,9 @@ std::optional<Error> write_samples(const JointTrajectory& traj, const std::strin
   if (traj.size() == 1) {
     std::fputs("t,q,v,a,j\n", file);
   } else {
+    // (axis_i_q, not q0: q0 is the start position of --q0)
     std::fputs("t", file);
-    for (size_t i = 0; i < traj.size(); ++i) std::fprintf(file, ",q%zu,v%zu,a%zu,j%zu", i, i, i, i);
+    for (size_t i = 0; i < traj.size(); ++i) std::fprintf(file, ",axis%zu_q,axis%zu_v,axis%zu_a,axis%zu_j", i, i, i, i);
     std::fputs("\n", file);
   }
   std::vector<planners::State> states;
@@ -362,10 +372,10 @@ int run_plan(const PlanOptions& o) {
   } else {
     if (shaper) {
       std::printf("shaper: %zu impulses over %s s (the move is that much longer)\n", shaper->impulses.size(),
-                  format_number(shaper->duration()).c_str());
+                  shown(shaper->duration()).c_str());
       std::printf("  %-22s %-22s\n", "amplitude", "time [s]");
       for (const auto& i : shaper->impulses) {
-        std::printf("  %-22s %-22s\n", format_number(i.amplitude).c_str(), format_number(i.time).c_str());
+        std::printf("  %-22s %-22s\n", shown(i.amplitude).c_str(), shown(i.time).c_str());
       }
       std::printf("\n");
     }

@@ -84,6 +84,18 @@ TEST(PlanCommandTest, SCurveWithAsymmetricLimits) {
   EXPECT_NEAR(nlohmann::json::parse(r.out)["duration"].get<double>(), 20 + std::sqrt(2.0), 1e-12);
 }
 
+TEST(PlanCommandTest, TheTableShowsTwelveDigitsAndJsonEvery) {
+  // the 7-segment S-curve of 1 m under vmax 1, amax 1, jmax 1 lasts 4 2^(-1/3) =
+  // 3.1748021039363987 s (scurve_general_test, by hand): the table rounds it to 12
+  // significant digits, the JSON keeps the double
+  auto r = run_command(plan("--profile scurve --q0 0 --qf 1 --vmax 1 --amax 1 --jmax 1"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.substr(0, r.out.find('\n')), "scurve: duration 3.17480210394 s");
+  r = run_command(plan("--profile scurve --q0 0 --qf 1 --vmax 1 --amax 1 --jmax 1 --json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NEAR(nlohmann::json::parse(r.out)["duration"].get<double>(), 4 * std::cbrt(0.5), 1e-15);
+}
+
 TEST(PlanCommandTest, PolynomialCoefficients) {
   // cubic 0 -> 1.5 in 2 s: c = [0, 0, 3h/T^2, -2h/T^3] = [0, 0, 1.125, -0.375]
   auto r = run_command(plan("--profile cubic --q0 0 --qf 1.5 --duration 2 --json"));
@@ -119,12 +131,12 @@ TEST(PlanCommandTest, SamplesCsvIncludesTheFinalInstant) {
   double t, q;
   ASSERT_EQ(std::sscanf(lines.back().c_str(), "%lf,%lf", &t, &q), 2);
   EXPECT_NEAR(q, 1.5, 1e-12);
-  // several axes: t,q0,v0,a0,j0,q1,...
+  // several axes: t,axis0_q,axis0_v,axis0_a,axis0_j,axis1_q,... (not q0: that is --q0)
   r = run_command(plan("--profile quintic --q0 0,0 --qf 1,2 --duration 1 --samples " + file + " --dt 0.5"));
   ASSERT_EQ(r.status, 0) << r.err;
   std::ifstream in2(file);
   std::getline(in2, line);
-  EXPECT_EQ(line, "t,q0,v0,a0,j0,q1,v1,a1,j1");
+  EXPECT_EQ(line, "t,axis0_q,axis0_v,axis0_a,axis0_j,axis1_q,axis1_v,axis1_a,axis1_j");
 }
 
 TEST(PlanCommandTest, ViaPointProfiles) {
