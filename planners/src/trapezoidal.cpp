@@ -22,6 +22,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <type_traits>
+#include <new>
 #include <limits>
 #include <optional>
 #include <string>
@@ -316,16 +318,20 @@ std::optional<std::vector<Profile>> plan_trapezoidal_synchronized(const std::vec
     Brake b;
     Plan best;
   };
-  // on the stack up to 8 axes (a heap block per call otherwise)
+  // on the stack up to 8 axes (a heap block per call otherwise), in raw storage: each axis
+  // constructed from its request in place (an array of them was first zeroed, ~2 kB per
+  // call whatever the axes, then assigned)
   constexpr size_t kOnStack = 8;
-  std::array<Axis, kOnStack> on_stack;
-  std::vector<Axis> on_heap(axes.size() > kOnStack ? axes.size() : 0);
-  Axis* plan = on_heap.empty() ? on_stack.data() : on_heap.data();
+  static_assert(std::is_trivially_destructible_v<Axis>);
+  alignas(Axis) unsigned char on_stack[kOnStack * sizeof(Axis)];
+  std::vector<Axis> on_heap;
+  if (axes.size() > kOnStack) on_heap.resize(axes.size());
+  Axis* plan = on_heap.empty() ? reinterpret_cast<Axis*>(on_stack) : on_heap.data();
   std::vector<DurationSet> sets;
   double T = 0;
   for (size_t i = 0; i < axes.size(); ++i) {
-    Axis& a = plan[i];
-    a.r = axes[i];
+    Axis& a = on_heap.empty() ? *new (plan + i) Axis{axes[i], Brake{}, Plan{}} : plan[i];
+    if (!on_heap.empty()) a.r = axes[i];
     a.r.duration.reset();
     if (validation_error(a.r) || check_request(a.r)) return std::nullopt;
     a.b = brake_of(a.r);
