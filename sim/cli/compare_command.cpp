@@ -198,9 +198,9 @@ std::function<int()> add_compare_command(CLI::App& app) {
       "SIGINT/SIGTERM stops the run in flight or the rendering and removes what was begun.\n"
       "Exit status: 0 ran, 1 rendering failed (the tables are complete), 2 bad input, 130 interrupted.");
   cmd->add_option("scenario", o->scenario, "scenario YAML file")->required();
-  cmd->add_option("--profiles", o->profiles,
+  cmd->add_option("--profiles,--profile", o->profiles,
                   "comma list (default: cubic,quintic,septic,trapezoidal,scurve; path scenarios: "
-                  "cubic_spline,lspb,bspline5)");
+                  "cubic_spline,lspb,bspline5); --profile is the same");
   cmd->add_option("--pareto", o->pareto, "W_J1,W_J2,...: jerk weights of the Pareto table (path scenarios)");
   cmd->add_flag("--pareto-runs", o->pareto_runs,
                 "also simulate each Pareto optimum and add the measured path deviation and ringing (path scenarios)");

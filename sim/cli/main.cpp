@@ -17,6 +17,7 @@
 #include <map>
 #include <string>
 #include <string_view>
+#include <vector>
 #ifdef TRAJSIM_SIM_EXECUTABLE
 #include <unistd.h>
 
@@ -37,6 +38,57 @@
 #include "map_command.hpp"
 #include "tune_command.hpp"
 #endif
+
+namespace {
+
+// edit distance (Levenshtein) of two short strings
+size_t distance(std::string_view a, std::string_view b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// "; did you mean --profiles?" for an unexpected flag of CLI11's message that is one or two
+// edits from one of the command's own (its long names), else ""
+std::string did_you_mean(const CLI::App& command, const std::string& message) {
+  const std::string marker = "not expected: ";
+  const size_t at = message.find(marker);
+  if (at == std::string::npos) return "";
+  // the unexpected words, space-separated (CLI11 lists them last first): the first flag
+  std::string given;
+  size_t from = at + marker.size();
+  while (from < message.size() && given.empty()) {
+    const size_t end = std::min(message.find(' ', from), message.size());
+    const std::string word = message.substr(from, end - from);
+    if (word.rfind("--", 0) == 0)
+      given = word.substr(2, word.find('=') == std::string::npos ? std::string::npos : word.find('=') - 2);
+    from = end + 1;
+  }
+  if (given.empty()) return "";
+  std::string best;
+  size_t best_distance = 3;
+  for (const CLI::Option* opt : command.get_options()) {
+    for (const std::string& name : opt->get_lnames()) {
+      const size_t d = distance(given, name);
+      if (d < best_distance) {
+        best_distance = d;
+        best = "--" + name;
+      }
+    }
+  }
+  return best.empty() ? "" : "; did you mean " + best + "?";
+}
+
+}  // namespace
 
 #ifdef TRAJSIM_SIM_EXECUTABLE
 namespace {
@@ -104,8 +156,13 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    // one line, exit 2, like every other bad input
-    std::fprintf(stderr, "trajsim: %s (see trajsim --help)\n", e.what());
+    // one line, exit 2, like every other bad input; for a command's unknown flag, the flag it
+    // may have meant and the command's help
+    const auto parsed = app.get_subcommands();
+    const CLI::App* command = parsed.empty() ? nullptr : parsed.back();
+    const std::string hint = command ? did_you_mean(*command, e.what()) : "";
+    const std::string help = command ? command->get_name() + " --help" : "--help";
+    std::fprintf(stderr, "trajsim: %s%s (see trajsim %s)\n", e.what(), hint.c_str(), help.c_str());
     return trajsim::cli::kExitBadInput;
   }
   for (const auto& [name, run] : commands) {

@@ -14,7 +14,7 @@ void add_render_flags(CLI::App& command, RenderFlags& f) {
                      "video size WxH in pixels, even (default: the scenario's render: block, else 1280x720)");
   f.fps_option = command.add_option("--fps", f.fps,
                                     "video frames per second of run time (default: the scenario's, else 30)");
-  command.add_flag("--quiet", f.quiet, "no progress lines (they are shown only on a terminal anyway)");
+  command.add_flag("--quiet,-q", f.quiet, "no progress lines (they are shown only on a terminal anyway)");
 }
 
 Result<sim::RenderOptions> render_options(const RenderFlags& f, const sim::Scenario& s) {

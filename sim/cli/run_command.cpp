@@ -147,9 +147,9 @@ std::function<int()> add_run_command(CLI::App& app) {
       "Exit status: 0 ran (see ok and the verdict), 1 rendering failed (the run's files are\n"
       "complete) or --strict and a flag, 2 bad input, 130 interrupted.");
   run->add_option("scenario", o->scenario, "scenario YAML file")->required();
-  run->add_option("--profile", o->profile,
+  run->add_option("--profile,--profiles", o->profile,
                   "profile to run instead of the scenario's (cubic quintic septic trapezoidal scurve; "
-                  "path scenarios: cubic_spline lspb bspline5 scurve)");
+                  "path scenarios: cubic_spline lspb bspline5 scurve); one (several: trajsim compare)");
   run->add_option("--out", o->out, "output directory");
   run->add_flag("--strict", o->strict, "exit 1 when the verdict raises a flag (the files are still written)");
   add_render_flags(*run, o->render);

@@ -130,7 +130,8 @@ std::function<int()> add_tune_command(CLI::App& app) {
       "input, 130 interrupted (SIGINT/SIGTERM).";
   cmd->footer(footer);
   cmd->add_option("scenario", o->scenario, "point-to-point scenario YAML file")->required();
-  cmd->add_option("--profiles", o->profiles, "candidates, e.g. scurve,trapezoidal+zv (default: above)")->delimiter(',');
+  cmd->add_option("--profiles,--profile", o->profiles, "candidates, e.g. scurve,trapezoidal+zv (default: above)")
+      ->delimiter(',');
   cmd->add_option("--amax-scale", o->amax, "LO:HI of k_a, or one value to fix it (default 0.25:2)");
   cmd->add_option("--jmax-scale", o->jmax, "LO:HI of k_j, or one value to fix it (default 0.25:4)");
   cmd->add_option("--robust", o->robust, "KEY=LO:HI[:N]: minimize the worst case over N values of KEY");

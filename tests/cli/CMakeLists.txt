@@ -13,7 +13,7 @@ if(TARGET trajsim_sim)
   # the hand-over from trajsim to trajsim-sim
   trajsim_add_test(main_test SOURCES main_test.cpp LABEL cli)
   target_compile_definitions(main_test PRIVATE TRAJSIM_BIN="$<TARGET_FILE:trajsim>"
-    TRAJSIM_SIM_BIN="$<TARGET_FILE:trajsim-sim>")
+    TRAJSIM_SIM_BIN="$<TARGET_FILE:trajsim-sim>" TRAJSIM_DEFAULT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_include_directories(main_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   add_dependencies(main_test trajsim trajsim-sim)
   trajsim_add_test(run_command_test SOURCES run_command_test.cpp LIBS nlohmann_json::nlohmann_json LABEL cli)

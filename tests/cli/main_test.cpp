@@ -8,6 +8,7 @@
 #include <string>
 
 #include "support/run_command.hpp"
+#include "support/files.hpp"
 
 namespace {
 
@@ -25,6 +26,32 @@ TEST(MainTest, SimulationCommandsAndHelpAreHandedOverWithTheirExitStatus) {
   EXPECT_NE(r.err.find("trajsim run:"), std::string::npos) << r.err;
   EXPECT_EQ(run_command(std::string(TRAJSIM_BIN) + " --version").out,
             run_command(std::string(TRAJSIM_SIM_BIN) + " --version").out);
+}
+
+TEST(MainTest, AnUnknownFlagSuggestsTheNearestAndTheCommandsHelp) {
+  // one line, exit 2: the flag one or two edits away, and the command's own --help
+  auto r = run_command(std::string(TRAJSIM_BIN) + " plan --profile scurve --q0 0 --qf 1 --vmaxx 1");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err,
+            "trajsim: The following arguments were not expected: 1 --vmaxx; did you mean --vmax? "
+            "(see trajsim plan --help)\n");
+  r = run_command(std::string(TRAJSIM_BIN) + " run scenarios/scara_p2p.yaml --zzzzzz");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "trajsim: The following argument was not expected: --zzzzzz (see trajsim run --help)\n");
+}
+
+TEST(MainTest, ProfileAndProfilesAndQuietAreTheSameFlagsEverywhere) {
+  // compare --profile is --profiles (the profile's name is then what is checked), run
+  // --profiles is --profile, and -q is --quiet
+  const std::string scenario = trajsim::testing::source_dir() + "/scenarios/scara_p2p.yaml";
+  auto r = run_command(std::string(TRAJSIM_BIN) + " compare " + scenario + " --profile wobble -q");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("wobble"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("not expected"), std::string::npos) << r.err;
+  r = run_command(std::string(TRAJSIM_BIN) + " run " + scenario + " --profiles wobble -q");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("wobble"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("not expected"), std::string::npos) << r.err;
 }
 
 TEST(MainTest, AMissingSimulationExecutableIsOneLineAndExit70) {
