@@ -549,7 +549,8 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
   auto robot = options.robot != nullptr ? Result<Robot>(*options.robot) : Robot::load(s.robot);
   if (!robot) return Error{where(s, "robot") + ": robot: " + robot.error().message};
   // contacts: off where nothing can touch (the same run, without mj_collision's work)
-  {
+  // (self: below, once the start pose is checked)
+  if (s.contacts != ContactMode::self) {
     const bool on = s.contacts == ContactMode::on ||
                     (s.contacts == ContactMode::automatic && robot->geoms_can_collide());
     auto set = robot->with_contacts(on);
@@ -566,6 +567,18 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
     if (auto e = check_path_against_robot(s, *robot, lower, upper)) return *e;
   }
   if (auto e = check_against_robot(s, robot->dof(), lower, upper)) return *e;
+  if (s.contacts == ContactMode::self) {
+    // the links collide with each other, adjacent ones excluded; none may touch at the start
+    // or at the goal (the move would begin or end in a collision)
+    auto set = robot->with_self_collision();
+    if (!set) return Error{where(s, "contacts") + ": " + set.error().message};
+    robot = std::move(set).value();
+    for (const auto& [key, q] : {std::pair{"start", &s.start}, {"goal", &s.goal}}) {
+      if (std::string t = robot->touching_at(*q); !t.empty()) {
+        return Error{where(s, key) + ": " + key + ": with contacts: self, " + t + " there"};
+      }
+    }
+  }
   // the compliance is the plant's and the controller's; the payload only the plant's
   auto compliant = apply_compliance(*robot, s.compliance, s.start, where(s));
   if (!compliant) return compliant.error();

@@ -1,6 +1,7 @@
 #include "trajsim/model/robot.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cctype>
 #include <cmath>
 #include <cstring>
@@ -342,6 +343,69 @@ bool Robot::geoms_can_collide() const {
 }
 
 bool Robot::contacts_enabled() const { return (model()->opt.disableflags & mjDSBL_CONTACT) == 0; }
+
+Result<Robot> Robot::with_self_collision() const {
+  mjModel* m = mj_copyModel(nullptr, model());
+  if (m == nullptr) return Error{name_ + ": cannot copy the model to set its self-collision"};
+  Robot out = *this;
+  out.model_ = std::shared_ptr<const mjModel>(m, [](const mjModel* p) { mj_deleteModel(const_cast<mjModel*>(p)); });
+  // one bit per body that has collision geoms (the world body 0 included, for a fixture)
+  std::vector<int> bit(static_cast<size_t>(m->nbody), -1);
+  int bits = 0;
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_contype[g] == 0 && m->geom_conaffinity[g] == 0) continue;
+    int& b = bit[static_cast<size_t>(m->geom_bodyid[g])];
+    if (b < 0) b = bits++;
+  }
+  if (bits > 31) {
+    return Error{name_ + ": contacts: self: " + std::to_string(bits) +
+                 " bodies with collision geoms (one filter bit each: at most 31)"};
+  }
+  auto mask_of = [&](int body) { return bit[static_cast<size_t>(body)] < 0 ? 0 : 1 << bit[static_cast<size_t>(body)]; };
+  // a link's neighbours: its nearest ancestor with collision geoms and the links whose
+  // nearest such ancestor it is (the bodies between, e.g. a flexible joint's rotor, have none)
+  auto link_parent = [&](int body) {
+    int p = m->body_parentid[body];
+    while (p > 0 && bit[static_cast<size_t>(p)] < 0) p = m->body_parentid[p];
+    return p;
+  };
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_contype[g] == 0 && m->geom_conaffinity[g] == 0) continue;
+    const int body = m->geom_bodyid[g];
+    int neighbours = mask_of(body) | mask_of(link_parent(body));
+    for (int c = 1; c < m->nbody; ++c) {
+      if (bit[static_cast<size_t>(c)] >= 0 && link_parent(c) == body) neighbours |= mask_of(c);
+    }
+    m->geom_contype[g] = mask_of(body);
+    m->geom_conaffinity[g] = ((1 << bits) - 1) & ~neighbours;
+  }
+  m->opt.disableflags &= ~mjDSBL_CONTACT;
+  return out;
+}
+
+std::string Robot::touching_at(const std::vector<double>& q) const {
+  if (static_cast<int>(q.size()) != dof()) {
+    throw std::invalid_argument("Robot::touching_at: " + std::to_string(q.size()) + " joint values for " +
+                                std::to_string(dof()) + " joints");
+  }
+  const mjModel* m = model();
+  DataPtr d = make_data();
+  for (int i = 0; i < dof(); ++i) d->qpos[joints_[static_cast<size_t>(i)].qpos_adr] = q[static_cast<size_t>(i)];
+  mj_forward(m, d.get());
+  if (d->ncon == 0) return "";
+  // the deepest contact
+  int deepest = 0;
+  for (int k = 1; k < d->ncon; ++k) {
+    if (d->contact[k].dist < d->contact[deepest].dist) deepest = k;
+  }
+  const mjContact& c = d->contact[deepest];
+  const char* b1 = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[c.geom1]);
+  const char* b2 = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[c.geom2]);
+  char depth[32];
+  std::snprintf(depth, sizeof depth, "%.3g", -1000 * c.dist);
+  return std::string(b1 ? b1 : "?") + " and " + (b2 ? b2 : "?") + " touch (" + depth + " mm deep; " +
+         std::to_string(d->ncon) + (d->ncon == 1 ? " contact)" : " contacts)");
+}
 
 Result<Robot> Robot::with_contacts(bool enabled) const {
   if (contacts_enabled() == enabled) return *this;

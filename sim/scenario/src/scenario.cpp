@@ -675,8 +675,10 @@ Result<Scenario> read_scenario(const YamlReader& r, const YAML::Node& root, cons
       s.contacts = ContactMode::on;
     } else if (v == "off") {
       s.contacts = ContactMode::off;
+    } else if (v == "self") {
+      s.contacts = ContactMode::self;
     } else {
-      return r.error(c, "contacts", "'" + v + "' is not auto, on or off");
+      return r.error(c, "contacts", "'" + v + "' is not auto, on, off or self");
     }
   }
   if (present(root["hold"])) {

@@ -349,6 +349,58 @@ TEST(ContactsTest, WhatCanTouchAndTheSwitch) {
   EXPECT_EQ(touching->with_contacts(true)->model(), touching->model());  // no copy when already so
 }
 
+TEST(ContactsTest, SelfCollisionMeetsEveryPairOfLinksButAdjacentOnes) {
+  // contacts: self on the UR5 (rigid and flexible): two collision geoms meet exactly when
+  // their bodies are not parent and child (MuJoCo's own filter passes the children of a body
+  // welded to the world: the base and the shoulder would touch at any pose); the flexible
+  // model's links are joined through rotor bodies without geoms
+  for (const char* name : {"ur5/ur5.urdf", "ur5/ur5_flex.urdf"}) {
+    const Robot r = load_or_fail(model_path(name));
+    auto self = r.with_self_collision();
+    ASSERT_TRUE(self) << self.error().message;
+    const mjModel* m = self->model();
+    EXPECT_EQ(m->opt.disableflags & mjDSBL_CONTACT, 0);
+    EXPECT_NE(m, r.model());  // a copy; the original untouched
+    EXPECT_FALSE(r.geoms_can_collide());
+    int pairs = 0, meeting = 0;
+    for (int a = 0; a < m->ngeom; ++a) {
+      for (int b = a + 1; b < m->ngeom; ++b) {
+        const int ba = m->geom_bodyid[a], bb = m->geom_bodyid[b];
+        if (ba == bb || (m->geom_contype[a] == 0 && m->geom_conaffinity[a] == 0) ||
+            (m->geom_contype[b] == 0 && m->geom_conaffinity[b] == 0)) {
+          continue;
+        }
+        ++pairs;
+        // adjacent: one is the other's nearest ancestor with collision geoms (the flexible
+        // model's rotor bodies between links have none)
+        auto has_geoms = [&](int body) {
+          for (int g = 0; g < m->ngeom; ++g) {
+            if (m->geom_bodyid[g] == body && (m->geom_contype[g] != 0 || m->geom_conaffinity[g] != 0)) return true;
+          }
+          return false;
+        };
+        auto link_parent = [&](int body) {
+          int p = m->body_parentid[body];
+          while (p > 0 && !has_geoms(p)) p = m->body_parentid[p];
+          return p;
+        };
+        const bool adjacent = link_parent(ba) == bb || link_parent(bb) == ba;
+        const bool meet = (m->geom_contype[a] & m->geom_conaffinity[b]) ||
+                          (m->geom_contype[b] & m->geom_conaffinity[a]);
+        meeting += meet;
+        EXPECT_EQ(meet, !adjacent) << name << ": " << mj_id2name(m, mjOBJ_BODY, ba) << " / "
+                                   << mj_id2name(m, mjOBJ_BODY, bb);
+      }
+    }
+    EXPECT_GT(meeting, 0) << name;
+    EXPECT_LT(meeting, pairs) << name;
+    // stretched out nothing touches; the elbow folded at 3 rad lays the wrist on the upper arm
+    EXPECT_EQ(self->touching_at(std::vector<double>(6, 0.0)), "") << name;
+    const std::string folded = self->touching_at({0, -1.5708, 3.0, 0, 0, 0});
+    EXPECT_NE(folded.find("upper_arm_link and wrist_"), std::string::npos) << name << ": " << folded;
+  }
+}
+
 TEST(PassiveJointsTest, FlexibleModelsListTheirSpringsAndRigidOnesNone) {
   EXPECT_TRUE(load_or_fail(model_path("scara/scara.xml")).passive_joints().empty());
   const Robot flex = load_or_fail(model_path("scara/scara_flex.xml"));

@@ -297,7 +297,8 @@ TEST(ScenarioTest, ContactsKey) {
     ASSERT_TRUE(s) << s.error().message;
     EXPECT_EQ(s->contacts, mode) << text;
   }
-  EXPECT_EQ(error_of(std::string(kMinimal) + "contacts: true\n"), "s.yaml:6: contacts: 'true' is not auto, on or off");
+  EXPECT_EQ(error_of(std::string(kMinimal) + "contacts: true\n"),
+            "s.yaml:6: contacts: 'true' is not auto, on, off or self");
   // the verdict's tracking bound: 10 mm unless given, positive
   EXPECT_EQ(parse_scenario(kMinimal, "s.yaml")->tool_error_bound, 0.01);
   EXPECT_EQ(parse_scenario(std::string(kMinimal) + "tool_error_bound: 0.002\n", "s.yaml")->tool_error_bound, 0.002);

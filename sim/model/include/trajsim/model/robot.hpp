@@ -121,6 +121,19 @@ class Robot {
   /// Whether contact detection is on (mjDSBL_CONTACT not set).
   bool contacts_enabled() const;
 
+  /// A copy whose links collide with each other, adjacent ones excluded: every geom of a
+  /// moving or fixed link that has a collision filter (contype or conaffinity set) gets its
+  /// body's own bit as contype and every other body's bit but its neighbours' as conaffinity
+  /// (its nearest ancestor with collision geoms, and the bodies whose nearest such ancestor it
+  /// is: the bodies between, e.g. a flexible joint's rotor, have none), so that two geoms meet
+  /// only when their links are not joined by one joint, a spring or a weld (also below a body
+  /// welded to the world, which MuJoCo's parent filter passes), and contact detection on. Refused for a model of more than 31 such bodies (one bit each).
+  Result<Robot> with_self_collision() const;
+
+  /// What touches at the joint position q (one value per joint): "" when nothing, else e.g.
+  /// "shoulder_link and forearm_link touch (29.8 mm deep; 5 contacts)".
+  std::string touching_at(const std::vector<double>& q) const;
+
   /// The model name (MJCF <mujoco model>, URDF <robot name>), else the file stem.
   const std::string& name() const { return name_; }
 

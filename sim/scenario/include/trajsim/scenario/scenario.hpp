@@ -242,8 +242,9 @@ struct CheckSpec {
 /// when some pair of the model's geoms can touch (Robot::geoms_can_collide: the contype /
 /// conaffinity masks, explicit pairs), `on` always (MuJoCo's default), `off` never. With
 /// nothing able to touch, `auto` and `on` give the same run bit for bit; `auto` skips
-/// mj_collision's work.
-enum class ContactMode { automatic, on, off };
+/// mj_collision's work. `self`: the links collide with each other, adjacent links excluded
+/// (Robot::with_self_collision), none touching at the start.
+enum class ContactMode { automatic, on, off, self };
 
 /// A validated scenario.
 struct Scenario {
@@ -267,7 +268,7 @@ struct Scenario {
   double control_period = 0.001;                  //!< controller update period [s], a multiple of timestep
   double hold = 1.0;                              //!< window after the move [s]
   double band = 1e-4;                             //!< settling band on the tool [m]
-  ContactMode contacts = ContactMode::automatic;  //!< `contacts: auto | on | off`
+  ContactMode contacts = ContactMode::automatic;  //!< `contacts: auto | on | off | self`
   /// The tool tracking error over the move beyond which summary.json's verdict flags the run
   /// (`tool_error_bound`, [m], > 0; default 10 mm).
   double tool_error_bound = 0.01;
