@@ -25,6 +25,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 #include <optional>
@@ -253,6 +255,26 @@ void quartic_roots(const double* c, double lo, double hi, double* crit, int nc, 
   detail::roots_between(c, 4, knots, n, out);
 }
 
+// the real cube root of a: an estimate from the exponent's bits (within 4 %), then three
+// Halley steps y (y^3 + 2a) / (2 y^3 + a), each tripling the correct digits (4e-2, 6e-5,
+// 2e-13, rounding): a fifth of libm's cbrt here, whose exactness the Newton step after it
+// does not need. Outside [1e-300, 1e300], and for 0, libm's.
+inline double fast_cbrt(double a) {
+  const double m = std::abs(a);
+  if (!(m >= 1e-300 && m <= 1e300)) return std::cbrt(a);
+  std::uint64_t bits;
+  std::memcpy(&bits, &m, sizeof bits);
+  // the exponent divided by three: (bits - bias) / 3 + bias, in the integer representation
+  bits = bits / 3 + 0x2A9F7893782DA1CEull;
+  double y;
+  std::memcpy(&y, &bits, sizeof y);
+  for (int i = 0; i < 3; ++i) {
+    const double y3 = y * y * y;
+    y *= (y3 + 2 * m) / (2 * y3 + m);
+  }
+  return std::copysign(y, a);
+}
+
 // the real roots of x^3 + p x + q (a depressed cubic), refined by a Newton step each
 int depressed_cubic_roots(double p, double q, double* x) {
   int n = 0;
@@ -260,7 +282,7 @@ int depressed_cubic_roots(double p, double q, double* x) {
   if (disc > 0) {
     const double sq = std::sqrt(disc);
     // Cardano, the sum of the two real cube roots without cancellation
-    const double u = std::cbrt(-q / 2 - std::copysign(sq, q));
+    const double u = fast_cbrt(-q / 2 - std::copysign(sq, q));
     x[n++] = u != 0 ? u - p / (3 * u) : 0.0;
   } else if (p < 0) {
     // three real roots: the largest in trigonometric form, the other two from the quadratic
