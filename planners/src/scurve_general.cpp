@@ -334,8 +334,9 @@ void none_acc_candidates(const Norm& n, int dir, Candidates& out) {
     if (valid(s, n)) out.add(s, dir);
   };
   detail::RootList roots;
-  const double tmax = (A1 + A2) * (1 + 1e-9);  // t3 = p1 - p2 <= Au + Ad
-  {                                            // none
+  // t3 = p1 - p2 <= Au + Ad
+  const double tmax = (A1 + A2) * (1 + 1e-9);
+  {  // none
     const double e = 2 * v0 - 2 * vf - a02 + af2;
     const double c[5] = {-3 * e * e, -16 * (3 * pd + 3 * a0 * v0 - 3 * af * vf - a03 + af3),
                          24 * (2 * v0 + 2 * vf - a02 - af2), 0, 12};

@@ -69,8 +69,7 @@ std::string did_you_mean(const CLI::App& command, const std::string& message) {
   while (from < message.size() && given.empty()) {
     const size_t end = std::min(message.find(' ', from), message.size());
     const std::string word = message.substr(from, end - from);
-    if (word.rfind("--", 0) == 0)
-      given = word.substr(2, word.find('=') == std::string::npos ? std::string::npos : word.find('=') - 2);
+    if (word.rfind("--", 0) == 0) given = word.substr(2, word.find('=') - 2);  // (npos - 2: to the end)
     from = end + 1;
   }
   if (given.empty()) return "";
