@@ -10,6 +10,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "cli_util.hpp"
@@ -29,6 +30,7 @@ struct CheckOptions {
   std::vector<std::string> inputs;
   std::string junit, out;
   bool require_checks = false;
+  int jobs = 0;  // 0: the number of CPUs
 };
 
 // scenario files named directly, or every *.yaml below a directory (sorted)
@@ -99,6 +101,8 @@ int run_check(const CheckOptions& o) {
     scenarios.push_back(e ? std::nullopt : std::optional<sim::Scenario>(std::move(s).value()));
   }
   const std::atomic<bool>* cancel = cancel_on_signals();
+  const unsigned jobs = o.jobs > 0 ? static_cast<unsigned>(o.jobs) : std::max(1u, std::thread::hardware_concurrency());
+  if (jobs > 1) serve_large_blocks_from_the_heap();
   std::ostringstream suites;
   int failed = 0, total = 0, errors = 0, unchecked = 0;
   const auto all_start = std::chrono::steady_clock::now();
@@ -131,7 +135,7 @@ int run_check(const CheckOptions& o) {
     const std::string out = o.out.empty() ? (fs::path("output") / s.name).string()
                                           : (fs::path(o.out) / s.name).string();
     const auto t0 = std::chrono::steady_clock::now();
-    auto c = sim::compare_scenario(s, sim::profiles_in_checks(s), out, terminal_progress, cancel);
+    auto c = sim::compare_scenario(s, sim::profiles_in_checks(s), out, terminal_progress, cancel, jobs);
     if (!c && sim::interrupted(cancel)) {
       return fail_or_interrupted("check", c.error(), cancel, "finished runs stay; no JUnit file was written");
     }
@@ -192,6 +196,8 @@ std::function<int()> add_check_command(CLI::App& app) {
   cmd->add_option("--junit", o->junit, "write JUnit XML here (one testcase per check)");
   cmd->add_option("--out", o->out, "output root (default output/)");
   cmd->add_flag("--require-checks", o->require_checks, "a scenario without checks fails");
+  cmd->add_option("--jobs,-j", o->jobs, "a scenario's profiles run at once (default: the number of CPUs)")
+      ->check(CLI::Range(1, 4096));
   return [o] { return run_check(*o); };
 }
 

@@ -1,5 +1,7 @@
 #include "cli_util.hpp"
 
+#include <malloc.h>
+
 #include "trajsim/io/interrupted.hpp"
 #include "trajsim/io/text.hpp"
 
@@ -12,6 +14,11 @@
 #include <sstream>
 
 namespace trajsim::cli {
+
+void serve_large_blocks_from_the_heap() {
+  mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);  // glibc's maximum (HEAP_MAX_SIZE / 2)
+  mallopt(M_TRIM_THRESHOLD, 512 * 1024 * 1024);
+}
 
 Result<std::vector<double>> parse_list(const std::string& flag, const std::string& text) {
   std::vector<double> out;

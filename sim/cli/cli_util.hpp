@@ -44,4 +44,12 @@ int fail_or_interrupted(const std::string& command, const Error& e, const std::a
 /// when stderr is a terminal.
 void terminal_progress(std::size_t done, std::size_t total, const std::string& what);
 
+/// For commands that simulate on several threads (sweep, tune, compare): every run allocates
+/// several mjData (~13 MB each: MuJoCo's stack and buffer) and frees them; glibc would map
+/// and unmap each one, and the page faults of threads that share one address space
+/// serialize on its memory map lock (measured: 2 workers no faster than 1, where 2
+/// processes ran 1.7x). Served from the heap instead, freed blocks are reused by the next
+/// run without faults. Only where memory comes from changes.
+void serve_large_blocks_from_the_heap();
+
 }  // namespace trajsim::cli

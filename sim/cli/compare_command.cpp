@@ -8,6 +8,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include "cli_util.hpp"
 #include "trajsim/io/directory_lock.hpp"
@@ -38,6 +39,7 @@ std::vector<std::string> split(const std::string& s) {
 struct CompareOptions {
   std::string scenario, profiles, out, sweep, pareto;
   bool pareto_runs = false;
+  int jobs = 0;  // 0: the number of CPUs
   RenderFlags render;
 };
 
@@ -104,6 +106,9 @@ int run_compare(const CompareOptions& o) {
   if (!weights) return fail("compare", weights.error());
   const std::string out = o.out.empty() ? (fs::path("output") / s->name).string() : o.out;
   const std::atomic<bool>* cancel = cancel_on_signals();
+  // the profiles' runs on this many threads (the tables are the same whatever it is)
+  const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (jobs > 1) serve_large_blocks_from_the_heap();
   const auto progress = [&o](size_t done, size_t total, const std::string& what) {
     if (!o.render.quiet) terminal_progress(done, total, what);
   };
@@ -122,7 +127,7 @@ int run_compare(const CompareOptions& o) {
     // the sweep engine of `trajsim sweep`, one run at a time as compare runs them
     sim::SweepOptions so;
     so.out_dir = out;
-    so.jobs = 1;
+    so.jobs = jobs;
     so.cancel = cancel;
     if (!o.render.quiet) {
       so.progress = [](const sim::SweepProgress& p) { terminal_progress(p.done, p.pending, p.last); };
@@ -137,7 +142,7 @@ int run_compare(const CompareOptions& o) {
                 out.c_str(), out.c_str(), spec->key.c_str());
     return 0;
   }
-  auto c = sim::compare_scenario(*s, profiles, out, progress, cancel);
+  auto c = sim::compare_scenario(*s, profiles, out, progress, cancel, static_cast<unsigned>(jobs));
   if (!c) return fail_or_interrupted("compare", c.error(), cancel, "finished runs stay; no table was written");
   std::printf("%s", sim::comparison_markdown(*c).c_str());
   std::printf("\nwrote %s/comparison.{json,csv,md} and one directory per profile\n", out.c_str());
@@ -205,6 +210,8 @@ std::function<int()> add_compare_command(CLI::App& app) {
   cmd->add_flag("--pareto-runs", o->pareto_runs,
                 "also simulate each Pareto optimum and add the measured path deviation and ringing (path scenarios)");
   cmd->add_option("--out", o->out, "output directory");
+  cmd->add_option("--jobs,-j", o->jobs, "profiles run at once (default: the number of CPUs; the tables are the same)")
+      ->check(CLI::Range(1, 4096));
   cmd->add_option("--sweep", o->sweep,
                   "KEY=V1,V2,...: one comparison per value of a scenario key, e.g. profile.jmax=20,40,80");
   add_render_flags(*cmd, o->render);

@@ -1,6 +1,5 @@
 #include "sweep_command.hpp"
 
-#include <malloc.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -97,13 +96,7 @@ int run_sweep_command(const SweepCliOptions& o) {
   }
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
 
-  // every run allocates several mjData (~13 MB each: MuJoCo's stack and buffer) and frees
-  // them; glibc would map and unmap each one, and the page faults of threads that share
-  // one address space serialize on its memory map lock (measured: 2 workers no faster
-  // than 1, where 2 processes ran 1.7x). Served from the heap instead, freed blocks are
-  // reused by the next run without faults. Only where memory comes from changes.
-  mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);  // glibc's maximum (HEAP_MAX_SIZE / 2)
-  mallopt(M_TRIM_THRESHOLD, 512 * 1024 * 1024);
+  serve_large_blocks_from_the_heap();
 
   sim::SweepOptions so;
   so.out_dir = o.out.empty() ? (fs::path("output") / plan->name).string() : o.out;

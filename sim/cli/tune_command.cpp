@@ -1,6 +1,5 @@
 #include "tune_command.hpp"
 
-#include <malloc.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -51,9 +50,7 @@ int run_tune_command(const TuneCliOptions& o) {
   to.out_dir = o.out.empty() ? (fs::path("output") / (s->name + "_tune")).string() : o.out;
   to.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   to.cancel = cancel_on_signals();
-  // as in `sweep`: freed mjData blocks are reused from the heap, not unmapped (sweep_command.cpp)
-  mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
-  mallopt(M_TRIM_THRESHOLD, 512 * 1024 * 1024);
+  serve_large_blocks_from_the_heap();
   const bool tty = !o.render.quiet && isatty(fileno(stderr));
   if (tty) {
     to.progress = [](int round, const sim::SweepProgress& p, std::size_t before) {

@@ -3,8 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <atomic>
 #include <filesystem>
+#include <mutex>
+#include <optional>
 #include <sstream>
+#include <thread>
 
 #include "trajsim/io/directory_lock.hpp"
 #include "trajsim/io/atomic_path.hpp"
@@ -49,7 +53,7 @@ std::vector<std::string> default_profiles(const Scenario& s) {
 Result<Comparison> compare_scenario(const Scenario& s, const std::vector<std::string>& profiles,
                                     const std::string& out_dir,
                                     const std::function<void(size_t, size_t, const std::string&)>& progress,
-                                    const std::atomic<bool>* cancel) {
+                                    const std::atomic<bool>* cancel, unsigned jobs) {
   Comparison c;
   c.scenario = s.name;
   // one writer: the directory locked as soon as it exists (the first run creates it)
@@ -57,15 +61,52 @@ Result<Comparison> compare_scenario(const Scenario& s, const std::vector<std::st
   if (auto e = lock.hold_once_it_exists(out_dir)) return *e;
   RunOptions ro;
   ro.cancel = cancel;
-  for (size_t i = 0; i < profiles.size(); ++i) {
-    if (interrupted(cancel)) return Error{kInterrupted};
-    auto report = run_scenario(s, profiles[i], (fs::path(out_dir) / profiles[i]).string(), ro);
+  // the robot loaded once and shared (a load that fails is left to the first run, whose
+  // error names the scenario's line)
+  auto robot = Robot::load(s.robot);
+  if (robot) ro.robot = &*robot;
+  // the runs, each profile taken by the next free worker; reports kept in profile order
+  const size_t n = profiles.size();
+  std::vector<std::optional<Result<RunReport>>> reports(n);
+  std::atomic<size_t> next{0};
+  std::atomic<bool> stop{false};
+  std::mutex mutex;  // the progress callback and the lock
+  size_t done = 0;
+  std::optional<Error> lock_error;
+  auto work = [&] {
+    while (!stop.load() && !interrupted(cancel)) {
+      const size_t i = next.fetch_add(1);
+      if (i >= n) return;
+      auto report = run_scenario(s, profiles[i], (fs::path(out_dir) / profiles[i]).string(), ro);
+      const bool bad = !report || report->cancelled;
+      reports[i] = std::move(report);
+      std::lock_guard guard(mutex);
+      if (bad) {
+        stop = true;
+        return;
+      }
+      if (auto e = lock.hold_once_it_exists(out_dir)) {
+        lock_error = e;
+        stop = true;
+        return;
+      }
+      if (progress) progress(++done, n, profiles[i]);
+    }
+  };
+  const size_t workers = std::max<size_t>(1, std::min<size_t>(jobs, n));
+  std::vector<std::thread> threads;
+  for (size_t w = 1; w < workers; ++w) threads.emplace_back(work);
+  work();
+  for (auto& t : threads) t.join();
+  // in profile order: the first error (every profile before it ran: they are taken in order)
+  for (size_t i = 0; i < n; ++i) {
+    if (!reports[i]) return Error{kInterrupted};  // not started: a later one failed first, or cancel
+    const Result<RunReport>& report = *reports[i];
     if (!report) return report.error();
     if (report->cancelled) return Error{kInterrupted};
-    if (auto e = lock.hold_once_it_exists(out_dir)) return *e;
     c.rows.push_back(comparison_row(report->summary, report->out_dir));
-    if (progress) progress(i + 1, profiles.size(), profiles[i]);
   }
+  if (lock_error) return *lock_error;
   if (auto e = write_comparison(c, out_dir)) return *e;
   return c;
 }

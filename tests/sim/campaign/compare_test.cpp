@@ -72,6 +72,31 @@ TEST(CompareTest, RunsEachProfileAndWritesTheTables) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);  // a header and a row per profile
 }
 
+TEST(CompareTest, SeveralJobsGiveTheSameTablesAndTheFirstFailingProfilesError) {
+  // the five families on 1 and on 3 threads: the same rows in the same order and the same
+  // files, byte for byte; progress counts 1..5 from one thread at a time
+  Scenario s = load_scenario(source_dir() + "/scenarios/scara_p2p.yaml").value();
+  s.hold = 0.3;
+  const std::string one = temp_dir("jobs1"), three = temp_dir("jobs3");
+  auto a = compare_scenario(s, default_profiles(), one, {}, nullptr, 1);
+  std::vector<size_t> counts;
+  auto b = compare_scenario(
+      s, default_profiles(), three, [&](size_t done, size_t, const std::string&) { counts.push_back(done); }, nullptr,
+      3);
+  ASSERT_TRUE(a) << a.error().message;
+  ASSERT_TRUE(b) << b.error().message;
+  EXPECT_EQ(counts, (std::vector<size_t>{1, 2, 3, 4, 5}));
+  for (const char* f : {"comparison.json", "comparison.csv", "comparison.md"}) {
+    EXPECT_EQ(read(fs::path(one) / f), read(fs::path(three) / f)) << f;
+  }
+  // a failing profile: its error, the first in the order given, whatever ran beside it
+  for (unsigned jobs : {1u, 2u, 4u}) {
+    auto c = compare_scenario(s, {"trapezoidal", "wobble", "scurve", "bspline5"}, temp_dir("fail"), {}, nullptr, jobs);
+    ASSERT_FALSE(c);
+    EXPECT_NE(c.error().message.find("wobble"), std::string::npos) << jobs << ": " << c.error().message;
+  }
+}
+
 TEST(CompareTest, AGivenDurationIsCommonToEveryProfile) {
   Scenario s = load_scenario(source_dir() + "/scenarios/scara_p2p.yaml").value();
   s.hold = 0.2;

@@ -28,10 +28,14 @@ std::vector<std::string> default_profiles(const Scenario& s);
 /// called after each run with (done, total, profile). out_dir is locked while it is
 /// written (DirectoryLock). `cancel` (may be null) stops the run in flight, which writes
 /// nothing, and returns the error kInterrupted; finished runs stay, no table is written.
+/// `jobs` runs that many profiles at once (threads sharing the robot's model read-only, as a
+/// sweep's workers do); the rows, the tables and the error reported (the first failing
+/// profile's, in the order given) are the same whatever it is, and `progress` is called from
+/// one thread at a time.
 Result<Comparison> compare_scenario(const Scenario& s, const std::vector<std::string>& profiles,
                                     const std::string& out_dir,
                                     const std::function<void(size_t, size_t, const std::string&)>& progress = {},
-                                    const std::atomic<bool>* cancel = nullptr);
+                                    const std::atomic<bool>* cancel = nullptr, unsigned jobs = 1);
 
 /// A comparison's row: the run's summary, its move, settling and cycle times (cycle =
 /// move + settling, unset when not settled), and out_dir, where the run's files are.
