@@ -98,6 +98,8 @@ Result<Comparison> compare_scenario(const Scenario& s, const std::vector<std::st
   for (size_t w = 1; w < workers; ++w) threads.emplace_back(work);
   work();
   for (auto& t : threads) t.join();
+  // the directory held by another writer stopped the runs
+  if (lock_error) return *lock_error;
   // in profile order: the first error (every profile before it ran: they are taken in order)
   for (size_t i = 0; i < n; ++i) {
     if (!reports[i]) return Error{kInterrupted};  // not started: a later one failed first, or cancel
@@ -106,7 +108,6 @@ Result<Comparison> compare_scenario(const Scenario& s, const std::vector<std::st
     if (report->cancelled) return Error{kInterrupted};
     c.rows.push_back(comparison_row(report->summary, report->out_dir));
   }
-  if (lock_error) return *lock_error;
   if (auto e = write_comparison(c, out_dir)) return *e;
   return c;
 }
