@@ -548,15 +548,6 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
   // everything that can be wrong with the input, before anything is written
   auto robot = options.robot != nullptr ? Result<Robot>(*options.robot) : Robot::load(s.robot);
   if (!robot) return Error{where(s, "robot") + ": robot: " + robot.error().message};
-  // contacts: off where nothing can touch (the same run, without mj_collision's work)
-  // (self: below, once the start pose is checked)
-  if (s.contacts != ContactMode::self) {
-    const bool on = s.contacts == ContactMode::on ||
-                    (s.contacts == ContactMode::automatic && robot->geoms_can_collide());
-    auto set = robot->with_contacts(on);
-    if (!set) return Error{where(s, "contacts") + ": contacts: " + set.error().message};
-    robot = std::move(set).value();
-  }
   std::vector<double> lower(robot->dof()), upper(robot->dof());
   for (int i = 0; i < robot->dof(); ++i) {
     lower[i] = robot->joints()[i].lower;
@@ -567,9 +558,11 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
     if (auto e = check_path_against_robot(s, *robot, lower, upper)) return *e;
   }
   if (auto e = check_against_robot(s, robot->dof(), lower, upper)) return *e;
+  // contacts (once the start and goal are checked): off where nothing can touch (the same
+  // run, without mj_collision's work); with `self`, the links collide with each other,
+  // adjacent ones excluded, and none may touch at the start or at the goal (the move would
+  // begin or end in a collision)
   if (s.contacts == ContactMode::self) {
-    // the links collide with each other, adjacent ones excluded; none may touch at the start
-    // or at the goal (the move would begin or end in a collision)
     auto set = robot->with_self_collision();
     if (!set) return Error{where(s, "contacts") + ": " + set.error().message};
     robot = std::move(set).value();
@@ -578,6 +571,12 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
         return Error{where(s, key) + ": " + key + ": with contacts: self, " + t + " there"};
       }
     }
+  } else {
+    const bool on = s.contacts == ContactMode::on ||
+                    (s.contacts == ContactMode::automatic && robot->geoms_can_collide());
+    auto set = robot->with_contacts(on);
+    if (!set) return Error{where(s, "contacts") + ": contacts: " + set.error().message};
+    robot = std::move(set).value();
   }
   // the compliance is the plant's and the controller's; the payload only the plant's
   auto compliant = apply_compliance(*robot, s.compliance, s.start, where(s));

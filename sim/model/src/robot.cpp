@@ -15,6 +15,11 @@
 namespace trajsim::sim {
 namespace {
 
+// a model the robot owns (and its copies share), deleted with the last of them
+std::shared_ptr<const mjModel> owned(mjModel* m) {
+  return std::shared_ptr<const mjModel>(m, [](const mjModel* p) { mj_deleteModel(const_cast<mjModel*>(p)); });
+}
+
 namespace fs = std::filesystem;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -123,7 +128,7 @@ Result<Robot> Robot::from_mjcf(const MjcfModel& mjcf, const std::string& source)
 
 Result<Robot> Robot::from_model(mjModel* raw, const std::string& source, const std::string& fallback_name) {
   Robot robot;
-  robot.model_ = std::shared_ptr<const mjModel>(raw, [](const mjModel* p) { mj_deleteModel(const_cast<mjModel*>(p)); });
+  robot.model_ = owned(raw);
   const mjModel* m = raw;
   robot.name_ = m->nnames > 0 && m->names[0] != '\0' ? std::string(m->names) : fallback_name;
   auto fail = [&](const std::string& what) { return Error{source + ": " + what}; };
@@ -296,7 +301,7 @@ Result<Robot> Robot::with_payload(double mass) const {
   mj_deleteData(d);
 
   Robot out = *this;
-  out.model_ = std::shared_ptr<const mjModel>(m, [](const mjModel* p) { mj_deleteModel(const_cast<mjModel*>(p)); });
+  out.model_ = owned(m);
   return out;
 }
 
@@ -326,7 +331,7 @@ Result<Robot> Robot::with_passive_parameters(const std::vector<double>& stiffnes
     out.passive_[i].stiffness = stiffness[i];
     out.passive_[i].damping = damping[i];
   }
-  out.model_ = std::shared_ptr<const mjModel>(m, [](const mjModel* p) { mj_deleteModel(const_cast<mjModel*>(p)); });
+  out.model_ = owned(m);
   return out;
 }
 
@@ -348,7 +353,7 @@ Result<Robot> Robot::with_self_collision() const {
   mjModel* m = mj_copyModel(nullptr, model());
   if (m == nullptr) return Error{name_ + ": cannot copy the model to set its self-collision"};
   Robot out = *this;
-  out.model_ = std::shared_ptr<const mjModel>(m, [](const mjModel* p) { mj_deleteModel(const_cast<mjModel*>(p)); });
+  out.model_ = owned(m);
   // one bit per body that has collision geoms (the world body 0 included, for a fixture)
   std::vector<int> bit(static_cast<size_t>(m->nbody), -1);
   int bits = 0;
@@ -417,7 +422,7 @@ Result<Robot> Robot::with_contacts(bool enabled) const {
     m->opt.disableflags |= mjDSBL_CONTACT;
   }
   Robot out = *this;
-  out.model_ = std::shared_ptr<const mjModel>(m, [](const mjModel* p) { mj_deleteModel(const_cast<mjModel*>(p)); });
+  out.model_ = owned(m);
   return out;
 }
 
