@@ -12,6 +12,10 @@ namespace trajsim::planners {
 
 JointTrajectory::JointTrajectory(std::vector<Profile> axes) : axes_(std::move(axes)) {
   if (axes_.empty()) throw std::logic_error("JointTrajectory: no axes");
+  set_duration();
+}
+
+void JointTrajectory::set_duration() {
   duration_ = 0;
   for (const Profile& p : axes_) duration_ = std::max(duration_, p.duration());
   for (const Profile& p : axes_) {
@@ -29,14 +33,17 @@ std::vector<State> JointTrajectory::at(double t) const {
 
 Result<JointTrajectory> plan_synchronized(Family f, const std::vector<AxisRequest>& axes,
                                           std::optional<double> duration) {
-  if (axes.empty()) return Error{"axes: at least one axis is required"};
-  if (f == Family::scurve) {
-    // the same profiles in one pass; an invalid request takes the general path, for its error
-    if (auto profiles = plan_scurve_synchronized(axes, duration)) return JointTrajectory(std::move(*profiles));
-  }
-  if (f == Family::trapezoidal) {
-    if (auto profiles = plan_trapezoidal_synchronized(axes, duration)) return JointTrajectory(std::move(*profiles));
-  }
+  JointTrajectory out;
+  if (auto e = plan_synchronized_into(f, axes, out, duration)) return *e;
+  return out;
+}
+
+namespace {
+
+// every family: the common duration, then each axis planned to it (each request checked
+// twice; the errors name the axis)
+Result<JointTrajectory> plan_synchronized_general(Family f, const std::vector<AxisRequest>& axes,
+                                                  std::optional<double> duration) {
   auto axis_error = [](size_t i, const Error& e) { return in_context("axis " + std::to_string(i), e); };
 
   // the common duration: given, or the earliest one every axis can take from the slowest
@@ -75,6 +82,32 @@ Result<JointTrajectory> plan_synchronized(Family f, const std::vector<AxisReques
     profiles.push_back(std::move(p).value());
   }
   return JointTrajectory(std::move(profiles));
+}
+
+}  // namespace
+
+std::optional<Error> plan_synchronized_into(Family f, const std::vector<AxisRequest>& axes, JointTrajectory& out,
+                                            std::optional<double> duration) {
+  if (axes.empty()) {
+    out.axes_.clear();
+    out.duration_ = 0;
+    return Error{"axes: at least one axis is required"};
+  }
+  // the S-curve and the trapezoid in one pass, into out's profiles; an invalid request takes
+  // the general path, for its error
+  if ((f == Family::scurve && plan_scurve_synchronized(axes, duration, out.axes_)) ||
+      (f == Family::trapezoidal && plan_trapezoidal_synchronized(axes, duration, out.axes_))) {
+    out.set_duration();
+    return std::nullopt;
+  }
+  auto t = plan_synchronized_general(f, axes, duration);
+  if (!t) {
+    out.axes_.clear();
+    out.duration_ = 0;
+    return t.error();
+  }
+  out = std::move(*t);
+  return std::nullopt;
 }
 
 }  // namespace trajsim::planners

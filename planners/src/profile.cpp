@@ -107,9 +107,11 @@ Segment Segment::from_state(const char* name, double start, double duration, con
   return seg;
 }
 
+void Profile::throw_no_segments() { throw std::logic_error("Profile: no segments"); }
+
 Profile::Profile(std::vector<Segment> segments, AfterEnd after, CubicSegments)
     : segments_(std::move(segments)), after_(after), cubic_(true) {
-  if (segments_.empty()) throw std::logic_error("Profile: no segments");
+  if (segments_.empty()) throw_no_segments();
   duration_ = segments_.back().start + segments_.back().duration;
 }
 

@@ -178,7 +178,7 @@ State advance(const State& s, double j, double dt) {
   return {s.q + dt * (s.v + dt * (s.a / 2 + dt * j / 6)), s.v + dt * (s.a + dt * j / 2), s.a + dt * j, 0};
 }
 
-Profile build(const AxisRequest& r, const Timing& t, double jmax) {
+void build_into(const AxisRequest& r, const Timing& t, double jmax, Profile& out) {
   const double sign = r.qf >= r.q0 ? 1.0 : -1.0;
   // a profile without jerk phases (zero-length move) applies no jerk at all
   const double j = t.tj > 0 ? sign * jmax : 0.0;
@@ -195,40 +195,40 @@ Profile build(const AxisRequest& r, const Timing& t, double jmax) {
   for (int k = 6; k >= 4; --k) b[k] = advance(b[k + 1], jerk[k], -len[k]);
 
   // one phase per boundary state, starts accumulated in the order total() sums them; the
-  // coefficients as Segment::from_state writes them, in place. Seven copies of one zero
-  // Segment, not seven value-initialized ones: GCC zeroes each of those with a rep stos,
-  // whose start-up was a third of this function's time
-  std::vector<Segment> segs(7, Segment{});
-  double start = 0;
-  for (int k = 0; k < 7; ++k) {
-    Segment& s = segs[k];
-    s.name = kPhaseNames[k];
-    s.start = start;
-    s.duration = len[k];
-    s.c[0] = b[k].q;
-    s.c[1] = b[k].v;
-    s.c[2] = b[k].a / 2;
-    s.c[3] = jerk[k] / 6;
-    start += len[k];
-  }
-  return Profile(std::move(segs), AfterEnd::rest, CubicSegments{});  // every S-curve ends at rest
+  // coefficients as Segment::from_state writes them, in place
+  out.rewrite_cubic(7, AfterEnd::rest, [&](Segment* segs) {  // every S-curve ends at rest
+    double start = 0;
+    for (int k = 0; k < 7; ++k) {
+      Segment& s = segs[k];
+      s.name = kPhaseNames[k];
+      s.start = start;
+      s.duration = len[k];
+      s.c = {b[k].q, b[k].v, b[k].a / 2, jerk[k] / 6, 0, 0, 0, 0};
+      start += len[k];
+    }
+  });
 }
 
-// the S-curve for a checked request under its limits l, whose time-optimal timing is best:
-// that one without a duration, else fitted to it (an error when it is shorter than the minimum)
-Result<Profile> plan_checked(const AxisRequest& r, const JerkLimits& l, const Timing& best) {
+// the S-curve for a checked request under its limits l, whose time-optimal timing is best,
+// written into out: that one without a duration, else fitted to it (an error when it is
+// shorter than the minimum)
+std::optional<Error> plan_checked_into(const AxisRequest& r, const JerkLimits& l, const Timing& best, Profile& out) {
   const double d = std::abs(r.qf - r.q0);
-  if (!r.duration) return build(r, best, l.j);
-
-  const double T = *r.duration, t_min = total(best);
-  if (T < t_min * (1 - kRoundTol)) {
+  const double T = r.duration.value_or(0), t_min = total(best);
+  if (r.duration && T < t_min * (1 - kRoundTol)) {
     return invalid("duration", T,
                    "shorter than the minimum " + format_minimum(t_min) + " s for this move under vmax = " +
                        format_number(l.v) + ", amax = " + format_number(l.a) + ", jmax = " + format_number(l.j));
   }
   // at the minimum, or short of it by rounding only, the fitted profile is the time-optimal one
-  if (T <= t_min) return build(r, best, l.j);
-  return build(r, fitted(d, T, best, l), l.j);
+  build_into(r, !r.duration || T <= t_min ? best : fitted(d, T, best, l), l.j, out);
+  return std::nullopt;
+}
+
+Result<Profile> plan_checked(const AxisRequest& r, const JerkLimits& l, const Timing& best) {
+  Profile p;
+  if (auto e = plan_checked_into(r, l, best, p)) return *e;
+  return p;
 }
 
 }  // namespace
@@ -260,14 +260,26 @@ Result<DurationSet> scurve_durations(const AxisRequest& r) {
 
 namespace {
 
-// the general-state S-curve of a checked request: time-optimal, or fitted to `duration`
-Result<Profile> plan_general(const AxisRequest& r, const JerkLimits& l, const JerkLimitedPlan& plan,
-                             std::optional<double> duration) {
+// the general-state S-curve of a checked request, written into out: time-optimal, or fitted
+// to `duration`
+std::optional<Error> plan_general_into(const AxisRequest& r, const JerkLimits& l, const JerkLimitedPlan& plan,
+                                       std::optional<double> duration, Profile& out) {
   // (the minimum itself: what fit_jerk_limited returns, without its copy)
-  if (!duration || *duration == plan.durations.t_min) return plan.fastest.to_profile();
+  if (!duration || *duration == plan.durations.t_min) {
+    plan.fastest.write_to(out);
+    return std::nullopt;
+  }
   auto p = fit_jerk_limited(state_move(r), kinematic_limits(l), plan, *duration);
   if (!p) return p.error();
-  return p->to_profile();
+  p->write_to(out);
+  return std::nullopt;
+}
+
+Result<Profile> plan_general(const AxisRequest& r, const JerkLimits& l, const JerkLimitedPlan& plan,
+                             std::optional<double> duration) {
+  Profile p;
+  if (auto e = plan_general_into(r, l, plan, duration, p)) return *e;
+  return p;
 }
 
 }  // namespace
@@ -282,20 +294,20 @@ Result<Profile> plan_scurve(const AxisRequest& r) {
   return plan_general(r, *limits, *plan, r.duration);
 }
 
-std::optional<std::vector<Profile>> plan_scurve_synchronized(const std::vector<AxisRequest>& axes,
-                                                             std::optional<double> duration) {
+bool plan_scurve_synchronized(const std::vector<AxisRequest>& axes, std::optional<double> duration,
+                              std::vector<Profile>& out) {
   // the steps of plan_synchronized's general path, each request checked once
-  std::vector<Profile> profiles;
-  profiles.reserve(axes.size());
+  out.resize(axes.size());
   if (duration) {
     // every axis fitted to the given duration: plan_scurve itself, which checks it once
-    for (AxisRequest r : axes) {
+    for (size_t i = 0; i < axes.size(); ++i) {
+      AxisRequest r = axes[i];
       r.duration = duration;
       auto p = plan_scurve(r);
-      if (!p) return std::nullopt;
-      profiles.push_back(std::move(p).value());
+      if (!p) return false;
+      out[i] = std::move(p).value();
     }
-    return profiles;
+    return true;
   }
   // the common duration: the earliest one every axis allows from the slowest axis' minimum
   // on (the requests' own durations ignored); each axis' time-optimal timing (rest-to-rest)
@@ -328,7 +340,7 @@ std::optional<std::vector<Profile>> plan_scurve_synchronized(const std::vector<A
     r.duration.reset();
     bool rest = true;
     auto limits = check_request(r, rest);
-    if (!limits) return std::nullopt;
+    if (!limits) return false;
     if (rest) {
       plan_of[i] = -1;
       best[i] = time_optimal(std::abs(axes[i].qf - axes[i].q0), *limits);
@@ -337,7 +349,7 @@ std::optional<std::vector<Profile>> plan_scurve_synchronized(const std::vector<A
       plan_of[i] = static_cast<int>(n_plans);
       JerkLimitedPlan* plan = plans_heap.empty() ? new (plans + n_plans) JerkLimitedPlan : plans + n_plans;
       ++n_plans;
-      if (plan_jerk_limited_into(state_move(axes[i]), kinematic_limits(*limits), *plan)) return std::nullopt;
+      if (plan_jerk_limited_into(state_move(axes[i]), kinematic_limits(*limits), *plan)) return false;
       T = std::max(T, plan->durations.t_min);
       blocked = blocked || plan->durations.blocked_count > 0;
     }
@@ -351,17 +363,17 @@ std::optional<std::vector<Profile>> plan_scurve_synchronized(const std::vector<A
   // duration (a minimum over 1e15 s is not), checked once for all axes
   AxisRequest timing;
   if (T > 0) timing.duration = T;
-  if (validation_error(timing)) return std::nullopt;
+  if (validation_error(timing)) return false;
   for (size_t i = 0; i < axes.size(); ++i) {
     AxisRequest r = axes[i];
     r.duration = timing.duration;
     const JerkLimits l{*r.limits.vmax, *r.limits.amax, *r.limits.jmax, r.limits.vmin.value_or(0),
                        r.limits.amin.value_or(0)};
-    auto p = is_rest(i) ? plan_checked(r, l, best[i]) : plan_general(r, l, plans[plan_of[i]], r.duration);
-    if (!p) return std::nullopt;
-    profiles.push_back(std::move(p).value());
+    const auto e = is_rest(i) ? plan_checked_into(r, l, best[i], out[i])
+                              : plan_general_into(r, l, plans[plan_of[i]], r.duration, out[i]);
+    if (e) return false;
   }
-  return profiles;
+  return true;
 }
 
 }  // namespace trajsim::planners

@@ -24,6 +24,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <cstdint>
@@ -31,6 +32,8 @@
 #include <numbers>
 #include <optional>
 #include <string>
+#include <type_traits>
+#include <utility>
 
 #include "poly_roots.hpp"
 
@@ -560,6 +563,10 @@ std::string limits_text(char name, double lo, double hi, bool symmetric) {
   return s;
 }
 
+// kept in JerkLimitedPlan::prepared for the fits
+static_assert(std::is_trivially_copyable_v<Prepared> &&
+              sizeof(Prepared) == sizeof(std::declval<JerkLimitedPlan>().prepared));
+
 std::optional<Error> target_error(const StateMove& m, const KinematicLimits& l) {
   const double vlo = l.v_lower(), alo = l.a_lower();
   const bool vsym = vlo == -l.vmax, asym = alo == -l.amax;
@@ -694,7 +701,8 @@ double bracketed_root(G g, double lo, double hi, double glo, double ghi, double 
 // one time-optimal velocity change between (v, a) and (w, b), one of a and b zero, in
 // closed form: its duration and displacement (the residual's inner loop; the phases
 // themselves come from velocity_change at the root)
-inline void change_time_distance(const Norm& n, double v, double a, double w, double b, double& T, double& D) {
+inline void change_time_distance(const Norm& n, double v, double a, double w, double b, double& T, double& D,
+                                 double& P) {
   const double sigma = (w - v) >= 0.5 * (a * std::abs(a) + b * std::abs(b)) ? 1.0 : -1.0;
   const double as = sigma * a, bs = sigma * b;
   const double x = std::max(0.0, sigma * (w - v) + 0.5 * (as * as + bs * bs));
@@ -720,14 +728,54 @@ inline void change_time_distance(const Norm& n, double v, double a, double w, do
   d += t3 * (v1 + t3 * (ap / 2 - t3 * j / 6));
   T = t1 + t2 + t3;
   D = d;
+  P = peak;
 }
 
-// cruise_residual without the phases
-inline double cruise_residual_fast(const Norm& n, double Tn, double w) {
-  double T1, D1, T2, D2;
-  change_time_distance(n, n.v0, n.a0, w, 0, T1, D1);
-  change_time_distance(n, w, 0, n.vf, n.af, T2, D2);
-  return D1 + D2 + w * (Tn - T1 - T2) - n.pd;
+// cruise_residual without the phases, and its derivative in w: with the cruise velocity w
+// at one end of a velocity change, d(D - w T)/dw = P/2 - T, P the change's peak |a| (p, or
+// the limit L on a plateau). (Unsaturated, ending at (w, 0) with jerk s: T = 2p - s a,
+// dp/dw = s/(2p) and D = v t1 + a t1^2/2 + s t1^3/6 + w p - s p^3/6, so dD/dw = s w/p + p/2
+// and dT/dw = s/p; on a plateau dT/dw = s/L and dD/dw = s w/L + L/2; the change starting
+// from (w, 0) is the same by time reversal.) So the residual
+//   g(w) = (D1 - w T1) + (D2 - w T2) + w Tn - pd   has   g'(w) = Tn - T1 - T2 + (P1 + P2)/2,
+// the cruise time plus half the peaks: positive at every valid root.
+inline double cruise_residual_fast(const Norm& n, double Tn, double w, double* dg = nullptr) {
+  double T1, D1, P1, T2, D2, P2;
+  change_time_distance(n, n.v0, n.a0, w, 0, T1, D1, P1);
+  change_time_distance(n, w, 0, n.vf, n.af, T2, D2, P2);
+  const double tc = Tn - T1 - T2;
+  if (dg) *dg = tc + 0.5 * (P1 + P2);
+  return D1 + D2 + w * tc - n.pd;
+}
+
+// the root of g on [lo, hi] (g(lo) = glo and g(hi) = ghi of opposite signs) by Newton
+// steps from the secant's guess, each kept inside the bracket (the bracket's secant, or its
+// middle, when a step leaves it); gd(x, &d) returns g(x) and writes g'(x). Done when
+// |g| <= tol or the bracket is down to rounding; NaN stops it where it is.
+template <class GD>
+double newton_bracketed(GD gd, double lo, double hi, double glo, double ghi, double tol) {
+  if (std::abs(glo) <= tol) return lo;
+  if (std::abs(ghi) <= tol) return hi;
+  double x = (lo * ghi - hi * glo) / (ghi - glo);
+  for (int it = 0; it < 100; ++it) {
+    if (!(x > lo && x < hi)) x = (lo * ghi - hi * glo) / (ghi - glo);
+    if (!(x > lo && x < hi)) x = 0.5 * (lo + hi);
+    if (x <= lo || x >= hi) break;
+    double d = 0;
+    const double gx = gd(x, &d);
+    if (std::isnan(gx)) break;
+    if (std::abs(gx) <= tol) return x;
+    if ((gx < 0) == (glo < 0)) {
+      lo = x;
+      glo = gx;
+    } else {
+      hi = x;
+      ghi = gx;
+    }
+    if (hi - lo <= 4e-16 * std::max(std::abs(lo), std::abs(hi))) break;
+    x = d != 0 ? x - gx / d : lo - 1;  // (outside: the secant next)
+  }
+  return std::abs(glo) <= std::abs(ghi) ? lo : hi;
 }
 
 // a cruise at the velocity w in [-Vd, Vu] that makes Tn: the residual sampled on a grid and at
@@ -766,8 +814,18 @@ bool fit_cruise(const Norm& n, double Tn, int grid, Seven& out) {
       if (mode == 2) return wb - (wb - wa) * (1 - u) * (1 - u);
       return wa + (wb - wa) * u;
     };
-    const double root = bracketed_root([&](double u) { return cruise_residual_fast(n, Tn, w_of(u)); }, 0.0, 1.0, g_prev,
-                                       gk, residual_tol(n, Tn));
+    auto dw_du = [&](double u) {
+      if (mode == 1) return 2 * (wb - wa) * u;
+      if (mode == 2) return 2 * (wb - wa) * (1 - u);
+      return wb - wa;
+    };
+    auto g = [&](double u, double* d) {
+      double dg_dw = 0;
+      const double r = cruise_residual_fast(n, Tn, w_of(u), &dg_dw);
+      *d = dg_dw * dw_du(u);
+      return r;
+    };
+    const double root = newton_bracketed(g, 0.0, 1.0, g_prev, gk, residual_tol(n, Tn));
     cruise_residual(n, Tn, w_of(root), s);
     if (s.t[3] >= -kNegativeTime * Tn && fits(s, n, Tn)) {
       out = s;
@@ -1087,18 +1145,22 @@ const char* PhaseProfile::name(int k) const {
 }
 
 Profile PhaseProfile::to_profile() const {
-  std::vector<Segment> segs(static_cast<size_t>(count), Segment{});
-  for (int k = 0; k < count; ++k) {
-    Segment& s = segs[static_cast<size_t>(k)];
-    s.name = name(k);
-    s.start = start[k];
-    s.duration = t[k];
-    s.c[0] = b[k].q;
-    s.c[1] = b[k].v;
-    s.c[2] = b[k].a / 2;
-    s.c[3] = j[k] / 6;
-  }
-  return Profile(std::move(segs), AfterEnd::frozen, CubicSegments{});  // phases of constant jerk
+  Profile p;
+  write_to(p);
+  return p;
+}
+
+void PhaseProfile::write_to(Profile& out) const {
+  // phases of constant jerk: cubic segments
+  out.rewrite_cubic(static_cast<size_t>(count), AfterEnd::frozen, [this](Segment* segs) {
+    for (int k = 0; k < count; ++k) {
+      Segment& s = segs[k];
+      s.name = name(k);
+      s.start = start[k];
+      s.duration = t[k];
+      s.c = {b[k].q, b[k].v, b[k].a / 2, j[k] / 6, 0, 0, 0, 0};
+    }
+  });
 }
 
 bool DurationSet::allows(double T) const {
@@ -1171,6 +1233,7 @@ std::optional<Error> plan_jerk_limited_into(const StateMove& m, const KinematicL
   // a0 = 7.8e10 under amax = 1.6e11 and jmax = 1.5, bound for v = 2e21, 4.8e5 below vmin = -0.3)
   if (auto e = far_beyond_error(m, l)) return *e;
   const Prepared pr = prepare(m, l);
+  plan.prepared = std::bit_cast<decltype(plan.prepared)>(pr);
   const Units& u = pr.u;
   const Norm& n = pr.n;
   const Brake& br = pr.br;
@@ -1234,6 +1297,15 @@ namespace {
 // a duration shorter than an allowed one by rounding only is taken as it (relative)
 constexpr double kRoundTol = 1e-12;
 
+// find_jerk_limited of a checked and prepared problem
+std::optional<PhaseProfile> find_prepared(const StateMove& m, const Prepared& pr, double T) {
+  const double Tn = (T - pr.t_brake) / pr.u.t;
+  if (!(Tn >= 0)) return std::nullopt;
+  Seven s;
+  if (fit_any(pr.n, Tn, s)) return build(m, pr.u, pr.br, s);
+  return std::nullopt;
+}
+
 std::string allowed_durations(const DurationSet& d) {
   // appended piece by piece: GCC 12 warns (-Wstringop-overflow) on the chained operator+
   std::string s = "[";
@@ -1267,7 +1339,7 @@ Result<PhaseProfile> fit_jerk_limited(const StateMove& m, const KinematicLimits&
                      "inside a blocked interval of this move: its durations are " + allowed_durations(d) + " s");
     }
   }
-  if (auto p = find_jerk_limited(m, l, T)) return *p;
+  if (auto p = find_prepared(m, std::bit_cast<Prepared>(plan.prepared), T)) return *p;
   return Error{"duration = " + format_number(T) +
                ": no jerk-limited profile found for this duration (a numerical failure; please report the request: " +
                request_text(m, l) + ")"};
@@ -1277,12 +1349,7 @@ std::optional<PhaseProfile> find_jerk_limited(const StateMove& m, const Kinemati
   if (target_error(m, l) || far_beyond_error(m, l)) {
     return std::nullopt;
   }
-  const Prepared pr = prepare(m, l);
-  const double Tn = (T - pr.t_brake) / pr.u.t;
-  if (!(Tn >= 0)) return std::nullopt;
-  Seven s;
-  if (fit_any(pr.n, Tn, s)) return build(m, pr.u, pr.br, s);
-  return std::nullopt;
+  return find_prepared(m, prepare(m, l), T);
 }
 
 }  // namespace trajsim::planners

@@ -184,26 +184,32 @@ std::optional<Plan> fitted(const AxisRequest& r, double T) {
 }
 
 // the profile of plan p from r (after the brake b, when there is one: r is then its end)
-Profile build(const AxisRequest& r, const Plan& p, const Brake& b = {}) {
+void build_into(const AxisRequest& r, const Plan& p, const Brake& b, Profile& out) {
   const double a = *r.limits.amax;
   const double a1 = p.vc >= r.v0 ? a : -a, a3 = r.vf >= p.vc ? a : -a;
-  std::vector<Segment> segs;
-  segs.reserve(4);
-  double t0 = 0;
-  if (b.t > 0) {
-    // from the original start: r.q0 and r.v0 are the brake's end
-    const double v_start = r.v0 - b.a * b.t;
-    segs.push_back(Segment::from_state("brake", 0, b.t, State{r.q0 - b.dq, v_start, b.a, 0}));
-    t0 = b.t;
-  }
-  State s{r.q0, r.v0, a1, 0};
-  segs.push_back(Segment::from_state("accel", t0, p.t1, s));
-  s = {r.q0 + 0.5 * (r.v0 + p.vc) * p.t1, p.vc, 0, 0};
-  segs.push_back(Segment::from_state("cruise", t0 + p.t1, p.t2, s));
-  s = {s.q + p.vc * p.t2, p.vc, a3, 0};
-  segs.push_back(Segment::from_state("decel", t0 + p.t1 + p.t2, p.t3, s));
+  const bool braked = b.t > 0;
   // ending at rest, the decel phase's -a is not the state after the move
-  return Profile(std::move(segs), r.vf == 0 ? AfterEnd::rest : AfterEnd::frozen, CubicSegments{});
+  out.rewrite_cubic(braked ? 4 : 3, r.vf == 0 ? AfterEnd::rest : AfterEnd::frozen, [&](Segment* segs) {
+    double t0 = 0;
+    if (braked) {
+      // from the original start: r.q0 and r.v0 are the brake's end
+      const double v_start = r.v0 - b.a * b.t;
+      *segs++ = Segment::from_state("brake", 0, b.t, State{r.q0 - b.dq, v_start, b.a, 0});
+      t0 = b.t;
+    }
+    State s{r.q0, r.v0, a1, 0};
+    segs[0] = Segment::from_state("accel", t0, p.t1, s);
+    s = {r.q0 + 0.5 * (r.v0 + p.vc) * p.t1, p.vc, 0, 0};
+    segs[1] = Segment::from_state("cruise", t0 + p.t1, p.t2, s);
+    s = {s.q + p.vc * p.t2, p.vc, a3, 0};
+    segs[2] = Segment::from_state("decel", t0 + p.t1 + p.t2, p.t3, s);
+  });
+}
+
+Profile build(const AxisRequest& r, const Plan& p, const Brake& b = {}) {
+  Profile out;
+  build_into(r, p, b, out);
+  return out;
 }
 
 // the extremal profiles' durations from r (within vmax), ascending, one per profile
@@ -309,8 +315,8 @@ Result<Profile> plan_trapezoidal(const AxisRequest& request) {
   return build(r, *p, b);
 }
 
-std::optional<std::vector<Profile>> plan_trapezoidal_synchronized(const std::vector<AxisRequest>& axes,
-                                                                  std::optional<double> duration) {
+bool plan_trapezoidal_synchronized(const std::vector<AxisRequest>& axes, std::optional<double> duration,
+                                   std::vector<Profile>& out) {
   // the steps of plan_synchronized's general path (trapezoidal_durations, then
   // plan_trapezoidal at the common duration), each request checked once
   struct Axis {
@@ -333,7 +339,7 @@ std::optional<std::vector<Profile>> plan_trapezoidal_synchronized(const std::vec
     Axis& a = on_heap.empty() ? *new (plan + i) Axis{axes[i], Brake{}, Plan{}} : plan[i];
     if (!on_heap.empty()) a.r = axes[i];
     a.r.duration.reset();
-    if (validation_error(a.r) || check_request(a.r)) return std::nullopt;
+    if (validation_error(a.r) || check_request(a.r)) return false;
     a.b = brake_of(a.r);
     a.best = optimal(a.r);
     T = std::max(T, a.b.t + total(a.best));
@@ -356,22 +362,21 @@ std::optional<std::vector<Profile>> plan_trapezoidal_synchronized(const std::vec
   // a valid duration, checked once for all axes
   AxisRequest timing;
   if (T > 0) timing.duration = T;
-  if (validation_error(timing)) return std::nullopt;
-  std::vector<Profile> profiles;
-  profiles.reserve(axes.size());
+  if (validation_error(timing)) return false;
+  out.resize(axes.size());
   for (size_t i = 0; i < axes.size(); ++i) {
     const Axis& a = plan[i];
     if (!timing.duration) {
-      profiles.push_back(build(a.r, a.best, a.b));
+      build_into(a.r, a.best, a.b, out[i]);
       continue;
     }
     const double Tr = T - a.b.t, t_min = total(a.best);
-    if (Tr < t_min * (1 - kRoundTol)) return std::nullopt;
+    if (Tr < t_min * (1 - kRoundTol)) return false;
     auto p = fitted(a.r, std::max(Tr, t_min));
-    if (!p) return std::nullopt;
-    profiles.push_back(build(a.r, *p, a.b));
+    if (!p) return false;
+    build_into(a.r, *p, a.b, out[i]);
   }
-  return profiles;
+  return true;
 }
 
 }  // namespace trajsim::planners

@@ -123,11 +123,33 @@ Result<std::vector<Profile>> general_path(Family f, const std::vector<AxisReques
 
 std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x); }
 
+// the same segments to the bit
+void expect_same_bits(const std::vector<Profile>& a, const std::vector<Profile>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    const auto& x = a[i].segments();
+    const auto& y = b[i].segments();
+    ASSERT_EQ(x.size(), y.size());
+    ASSERT_EQ(bits(a[i].duration()), bits(b[i].duration())) << "axis " << i;
+    for (size_t k = 0; k < x.size(); ++k) {
+      ASSERT_STREQ(x[k].name, y[k].name);
+      ASSERT_EQ(bits(x[k].start), bits(y[k].start)) << "axis " << i << " phase " << k;
+      ASSERT_EQ(bits(x[k].duration), bits(y[k].duration)) << "axis " << i << " phase " << k;
+      for (size_t c = 0; c < x[k].c.size(); ++c) {
+        ASSERT_EQ(bits(x[k].c[c]), bits(y[k].c[c])) << "axis " << i << " phase " << k << " c" << c;
+      }
+    }
+  }
+}
+
 // random 6-axis problems, some with a common duration (some of those too short), some axes
 // standing still, some requests invalid (negative vmax, an end velocity beyond vmax, an
 // ignored per-axis duration that is itself invalid), some axes starting in motion: the same
-// profiles to the bit from the one-pass path as from the general one, or the same error text
+// profiles to the bit from the one-pass path as from the general one, or the same error text;
+// and the same again from plan_synchronized_into one trajectory kept over all cases (its
+// storage reused: 7 to 9 phases an S-curve axis, 3 or 4 a trapezoid's), emptied on an error
 void one_pass_equals_general_path(Family f) {
+  JointTrajectory kept;
   std::mt19937_64 rng(testing::test_seed());
   std::uniform_real_distribution<double> dq(-3, 3), v(0.5, 3), a(1, 20), j(5, 200), u(0, 1);
   int planned = 0, refused = 0;
@@ -152,26 +174,21 @@ void one_pass_equals_general_path(Family f) {
     SCOPED_TRACE("case " + std::to_string(n));
     auto fast = plan_synchronized(f, axes, duration);
     auto general = general_path(f, axes, duration);
+    const auto into_error = plan_synchronized_into(f, axes, kept, duration);
     ASSERT_EQ(fast.ok(), general.ok()) << (fast ? general.error().message : fast.error().message);
+    ASSERT_EQ(fast.ok(), !into_error);
     if (!fast) {
       ASSERT_EQ(fast.error().message, general.error().message);
+      ASSERT_EQ(into_error->message, general.error().message);
+      ASSERT_EQ(kept.size(), 0u);
+      ASSERT_EQ(kept.duration(), 0.0);
       ++refused;
       continue;
     }
     ++planned;
-    for (size_t i = 0; i < axes.size(); ++i) {
-      const auto& x = fast->axis(i).segments();
-      const auto& y = (*general)[i].segments();
-      ASSERT_EQ(x.size(), y.size());
-      for (size_t k = 0; k < x.size(); ++k) {
-        ASSERT_STREQ(x[k].name, y[k].name);
-        ASSERT_EQ(bits(x[k].start), bits(y[k].start)) << "axis " << i << " phase " << k;
-        ASSERT_EQ(bits(x[k].duration), bits(y[k].duration)) << "axis " << i << " phase " << k;
-        for (size_t c = 0; c < x[k].c.size(); ++c) {
-          ASSERT_EQ(bits(x[k].c[c]), bits(y[k].c[c])) << "axis " << i << " phase " << k << " c" << c;
-        }
-      }
-    }
+    ASSERT_NO_FATAL_FAILURE(expect_same_bits(fast->axes(), *general));
+    ASSERT_NO_FATAL_FAILURE(expect_same_bits(kept.axes(), *general));
+    ASSERT_EQ(bits(kept.duration()), bits(fast->duration()));
   }
   std::printf("%s: %d planned, %d refused\n", name(f), planned, refused);
   // both outcomes were exercised (seed 20261212, 10^4 cases: S-curve 7135 planned, 2865
@@ -186,6 +203,34 @@ TEST(JointTrajectoryProperty, SCurveOnePassEqualsTheGeneralPathBitForBit) {
 
 TEST(JointTrajectoryProperty, TrapezoidOnePassEqualsTheGeneralPathBitForBit) {
   one_pass_equals_general_path(Family::trapezoidal);
+}
+
+TEST(JointTrajectoryTest, PlanningIntoAKeptTrajectoryTakesAnyAxisCountAndFamily) {
+  // 6 axes, then 2 (the S-curve), then 3 of another family (built anew), then 6 again:
+  // each the same as plan_synchronized's to the bit; an error empties it
+  JointTrajectory kept;
+  EXPECT_EQ(kept.size(), 0u);
+  EXPECT_EQ(kept.duration(), 0.0);
+  const std::vector<AxisRequest> six = {axis(1, 2, 3, 40), axis(-2, 2, 3, 40), axis(0.5, 1, 5, 60),
+                                        axis(3, 2, 4, 50), axis(0, 1, 1, 10),  axis(-0.1, 3, 9, 90)};
+  const std::vector<AxisRequest> two = {axis(0.3, 1, 2, 30), axis(-0.7, 2, 2, 20)};
+  const std::vector<AxisRequest> three = {axis(1, 10, 10), axis(-2, 10, 10), axis(0.2, 10, 10)};
+  for (const auto& [f, axes] : {std::pair{Family::scurve, six}, std::pair{Family::scurve, two},
+                                std::pair{Family::quintic, three}, std::pair{Family::trapezoidal, six}}) {
+    ASSERT_FALSE(plan_synchronized_into(f, axes, kept));
+    auto fresh = plan_synchronized(f, axes);
+    ASSERT_TRUE(fresh);
+    ASSERT_NO_FATAL_FAILURE(expect_same_bits(kept.axes(), fresh->axes()));
+    EXPECT_EQ(kept.duration(), fresh->duration());
+  }
+  auto bad = six;
+  bad[4].limits.amax = -1;
+  const auto e = plan_synchronized_into(Family::scurve, bad, kept);
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->message, plan_synchronized(Family::scurve, bad).error().message);
+  EXPECT_EQ(kept.size(), 0u);
+  EXPECT_EQ(kept.duration(), 0.0);
+  EXPECT_TRUE(plan_synchronized_into(Family::scurve, {}, kept));
 }
 
 TEST(JointTrajectoryTest, CommonDurationFitsEveryAxis) {

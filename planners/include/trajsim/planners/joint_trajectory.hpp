@@ -13,6 +13,8 @@ namespace trajsim::planners {
 /// at duration(). Outside [0, duration()] each axis holds its boundary state.
 class JointTrajectory {
  public:
+  /// No axes, duration 0: a trajectory to plan into (plan_synchronized_into).
+  JointTrajectory() = default;
   /// Takes profiles of equal duration (to 1e-9 relative); anything else is a programmer error.
   explicit JointTrajectory(std::vector<Profile> axes);
 
@@ -32,6 +34,11 @@ class JointTrajectory {
   std::vector<State> at(double t) const;
 
  private:
+  friend std::optional<Error> plan_synchronized_into(Family f, const std::vector<AxisRequest>& axes,
+                                                     JointTrajectory& out, std::optional<double> duration);
+  // duration_ from axes_, with the constructor's check of equal durations
+  void set_duration();
+
   std::vector<Profile> axes_;
   double duration_ = 0;
 };
@@ -44,5 +51,12 @@ class JointTrajectory {
 /// (the requests' own `duration` fields are ignored). Errors name the axis.
 Result<JointTrajectory> plan_synchronized(Family f, const std::vector<AxisRequest>& axes,
                                           std::optional<double> duration = std::nullopt);
+
+/// plan_synchronized written into `out`, the way a controller replans every cycle: the
+/// S-curve and the trapezoid reuse out's storage (no allocation once it has held as many
+/// axes and phases; the other families build anew). The error, or nothing; on an error
+/// `out` is left without axes (nothing half-written).
+std::optional<Error> plan_synchronized_into(Family f, const std::vector<AxisRequest>& axes, JointTrajectory& out,
+                                            std::optional<double> duration = std::nullopt);
 
 }  // namespace trajsim::planners

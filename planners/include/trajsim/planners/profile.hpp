@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -87,6 +88,20 @@ class Profile {
   /// The same for segments known to be cubics (see CubicSegments).
   Profile(std::vector<Segment> segments, AfterEnd after, CubicSegments);
 
+  /// Rewrites the profile in place with n cubic segments (see CubicSegments), reusing its
+  /// storage: no allocation once it has held n segments. `fill(Segment* s)` writes all n of
+  /// them (contiguous from t = 0, as the constructors take them); n = 0 is a programmer error.
+  /// For planners writing into a trajectory the caller keeps (plan_synchronized_into).
+  template <class Fill>
+  void rewrite_cubic(size_t n, AfterEnd after, Fill fill) {
+    if (n == 0) throw_no_segments();
+    segments_.resize(n);
+    fill(segments_.data());
+    after_ = after;
+    cubic_ = true;
+    duration_ = segments_.back().start + segments_.back().duration;
+  }
+
   double duration() const { return duration_; }
   /// (inline: sampling several axes per time step is the hot loop of a run)
   State at(double t) const {
@@ -108,6 +123,8 @@ class Profile {
   Peaks peaks() const;
 
  private:
+  [[noreturn]] static void throw_no_segments();
+
   std::vector<Segment> segments_;
   double duration_ = 0;
   AfterEnd after_ = AfterEnd::frozen;

@@ -45,10 +45,11 @@ Result<DurationSet> scurve_durations(const AxisRequest& r);
 
 /// What plan_synchronized(Family::scurve, axes, duration) gives, its profiles bit
 /// for bit, with each request checked once instead of twice (the general path
-/// checks it for the minimum duration and again for the fitted plan). Nothing
-/// when any request or the common duration is invalid: plan_synchronized then
-/// takes the general path, which names the axis and the field.
-std::optional<std::vector<Profile>> plan_scurve_synchronized(const std::vector<AxisRequest>& axes,
-                                                             std::optional<double> duration);
+/// checks it for the minimum duration and again for the fitted plan), written into
+/// `out` (resized to the axes, each profile's storage reused). False when any request
+/// or the common duration is invalid (`out` then holds nothing meaningful):
+/// plan_synchronized then takes the general path, which names the axis and the field.
+bool plan_scurve_synchronized(const std::vector<AxisRequest>& axes, std::optional<double> duration,
+                              std::vector<Profile>& out);
 
 }  // namespace trajsim::planners

@@ -103,6 +103,8 @@ struct PhaseProfile {
   const char* name(int k) const;
   /// The same motion as a Profile (one Segment per phase).
   Profile to_profile() const;
+  /// to_profile() written into `out`, reusing its storage.
+  void write_to(Profile& out) const;
 };
 
 /// Durations a move can take: [t_min, inf) without `blocked` open intervals.
@@ -121,6 +123,9 @@ struct JerkLimitedPlan {
   PhaseProfile fastest;
   DurationSet durations;
   std::array<PhaseProfile, 2> after_blocked;  //!< for durations.blocked[i][1]
+  /// (internal: the problem step one solved, checked, braked and normalized; the fits of
+  /// fit_jerk_limited start from it instead of doing all that again)
+  std::array<double, 20> prepared;
 };
 
 /// The time-optimal jerk-limited move and its allowed durations. Errors: a target state

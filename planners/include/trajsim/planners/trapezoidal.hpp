@@ -28,9 +28,11 @@ Result<DurationSet> trapezoidal_durations(const AxisRequest& r);
 Result<Profile> plan_trapezoidal(const AxisRequest& r);
 
 /// What plan_synchronized(Family::trapezoidal, axes, duration) gives, its profiles bit
-/// for bit, each request checked once. Nothing when any request or the common duration
-/// is invalid: plan_synchronized then takes the general path, which names the axis.
-std::optional<std::vector<Profile>> plan_trapezoidal_synchronized(const std::vector<AxisRequest>& axes,
-                                                                  std::optional<double> duration);
+/// for bit, each request checked once, written into `out` (resized to the axes, each
+/// profile's storage reused). False when any request or the common duration is invalid
+/// (`out` then holds nothing meaningful): plan_synchronized then takes the general path,
+/// which names the axis.
+bool plan_trapezoidal_synchronized(const std::vector<AxisRequest>& axes, std::optional<double> duration,
+                                   std::vector<Profile>& out);
 
 }  // namespace trajsim::planners
