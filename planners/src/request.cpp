@@ -53,6 +53,8 @@ std::optional<Error> validation_error(const AxisRequest& r) {
   return std::nullopt;
 }
 
+bool supported_duration(double T) { return T >= kSmallest && T <= kLargest; }
+
 Result<AxisRequest> validate(const AxisRequest& r) {
   if (auto e = validation_error(r)) return *e;
   return r;

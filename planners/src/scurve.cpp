@@ -212,22 +212,24 @@ void build_into(const AxisRequest& r, const Timing& t, double jmax, Profile& out
 // the S-curve for a checked request under its limits l, whose time-optimal timing is best,
 // written into out: that one without a duration, else fitted to it (an error when it is
 // shorter than the minimum)
-std::optional<Error> plan_checked_into(const AxisRequest& r, const JerkLimits& l, const Timing& best, Profile& out) {
+// (duration: r's own, or the one it is planned to instead)
+std::optional<Error> plan_checked_into(const AxisRequest& r, std::optional<double> duration, const JerkLimits& l,
+                                       const Timing& best, Profile& out) {
   const double d = std::abs(r.qf - r.q0);
-  const double T = r.duration.value_or(0), t_min = total(best);
-  if (r.duration && T < t_min * (1 - kRoundTol)) {
+  const double T = duration.value_or(0), t_min = total(best);
+  if (duration && T < t_min * (1 - kRoundTol)) {
     return invalid("duration", T,
                    "shorter than the minimum " + format_minimum(t_min) + " s for this move under vmax = " +
                        format_number(l.v) + ", amax = " + format_number(l.a) + ", jmax = " + format_number(l.j));
   }
   // at the minimum, or short of it by rounding only, the fitted profile is the time-optimal one
-  build_into(r, !r.duration || T <= t_min ? best : fitted(d, T, best, l), l.j, out);
+  build_into(r, !duration || T <= t_min ? best : fitted(d, T, best, l), l.j, out);
   return std::nullopt;
 }
 
 Result<Profile> plan_checked(const AxisRequest& r, const JerkLimits& l, const Timing& best) {
   Profile p;
-  if (auto e = plan_checked_into(r, l, best, p)) return *e;
+  if (auto e = plan_checked_into(r, r.duration, l, best, p)) return *e;
   return p;
 }
 
@@ -269,9 +271,9 @@ std::optional<Error> plan_general_into(const AxisRequest& r, const JerkLimits& l
     plan.fastest.write_to(out);
     return std::nullopt;
   }
-  auto p = fit_jerk_limited(state_move(r), kinematic_limits(l), plan, *duration);
-  if (!p) return p.error();
-  p->write_to(out);
+  PhaseProfile p;
+  if (auto e = fit_jerk_limited_into(state_move(r), kinematic_limits(l), plan, *duration, p)) return e;
+  p.write_to(out);
   return std::nullopt;
 }
 
@@ -336,10 +338,16 @@ bool plan_scurve_synchronized(const std::vector<AxisRequest>& axes, std::optiona
   double T = 0;
   bool blocked = false;
   for (size_t i = 0; i < axes.size(); ++i) {
-    AxisRequest r = axes[i];
-    r.duration.reset();
+    // (a request's own duration is ignored: checked without it)
+    const AxisRequest* r = &axes[i];
+    AxisRequest without_duration;
+    if (r->duration) {
+      without_duration = *r;
+      without_duration.duration.reset();
+      r = &without_duration;
+    }
     bool rest = true;
-    auto limits = check_request(r, rest);
+    auto limits = check_request(*r, rest);
     if (!limits) return false;
     if (rest) {
       plan_of[i] = -1;
@@ -361,16 +369,15 @@ bool plan_scurve_synchronized(const std::vector<AxisRequest>& axes, std::optiona
   }
   // zero (every axis standing still): each axis' own optimum; else T itself must be a valid
   // duration (a minimum over 1e15 s is not), checked once for all axes
-  AxisRequest timing;
-  if (T > 0) timing.duration = T;
-  if (validation_error(timing)) return false;
+  if (T > 0 && !supported_duration(T)) return false;
+  std::optional<double> common = std::nullopt;
+  if (T > 0) common = T;
   for (size_t i = 0; i < axes.size(); ++i) {
-    AxisRequest r = axes[i];
-    r.duration = timing.duration;
+    const AxisRequest& r = axes[i];
     const JerkLimits l{*r.limits.vmax, *r.limits.amax, *r.limits.jmax, r.limits.vmin.value_or(0),
                        r.limits.amin.value_or(0)};
-    const auto e = is_rest(i) ? plan_checked_into(r, l, best[i], out[i])
-                              : plan_general_into(r, l, plans[plan_of[i]], r.duration, out[i]);
+    const auto e = is_rest(i) ? plan_checked_into(r, common, l, best[i], out[i])
+                              : plan_general_into(r, l, plans[plan_of[i]], common, out[i]);
     if (e) return false;
   }
   return true;

@@ -339,15 +339,22 @@ void none_acc_candidates(const Norm& n, int dir, Candidates& out) {
   detail::RootList roots;
   // t3 = p1 - p2 <= Au + Ad
   const double tmax = (A1 + A2) * (1 + 1e-9);
-  {  // none
+  // none: the peaks p1 = (t + h/t)/2 <= Au and p2 = (h/t - t)/2 >= -Ad bound t > 0 to where
+  // t^2 - 2 Au t + h <= 0 and t^2 - 2 Ad t - h <= 0 (widened by 1e-9 against rounding; the
+  // lower roots without cancellation); no such t, no quartic to solve
+  const double du = A1 * A1 - h, dd = A2 * A2 + h, widen = 1e-9 * (A1 + A2);
+  if (du >= -widen * A1 && dd >= -widen * A2) {
+    const double su = std::sqrt(std::max(0.0, du)), sd = std::sqrt(std::max(0.0, dd));
+    const double t_lo = std::max({0.0, a0 - af, h / (A1 + su), -h / (A2 + sd)}) - widen;
+    const double t_hi = std::min({tmax, A1 + su, A2 + sd}) + widen;
     const double e = 2 * v0 - 2 * vf - a02 + af2;
     const double c[5] = {-3 * e * e, -16 * (3 * pd + 3 * a0 * v0 - 3 * af * vf - a03 + af3),
                          24 * (2 * v0 + 2 * vf - a02 - af2), 0, 12};
     // c' = 48 t^3 + 2 c[2] t + c[1]: a depressed cubic
     double crit[3];
     const int nc = depressed_cubic_roots(c[2] / 24, c[1] / 48, crit);
-    // t = p1 - p2 >= a0 - af (p1 >= a0, p2 <= af): no valid root below (rounding aside)
-    quartic_roots(c, std::max(0.0, a0 - af - 1e-9), tmax, crit, nc, roots);
+    // (t = p1 - p2 >= a0 - af: p1 >= a0, p2 <= af)
+    quartic_roots(c, std::max(0.0, t_lo), t_hi, crit, nc, roots);
     for (int i = 0; i < roots.n; ++i) {
       const double t = roots.x[i];
       if (!(t > 0)) continue;
@@ -526,12 +533,6 @@ void build_into(const StateMove& m, const Units& u, const Brake& br, const Seven
   p.brake_phases = (br.t[0] > 0 || br.t[1] > 0) ? p.brake_phases : 0;
   cur.j = 0;
   p.b[k] = cur;
-}
-
-PhaseProfile build(const StateMove& m, const Units& u, const Brake& br, const Seven& s) {
-  PhaseProfile p;
-  build_into(m, u, br, s, p);
-  return p;
 }
 
 // the normalized problem after the brake, or the error for a target outside the limits
@@ -751,9 +752,11 @@ inline double cruise_residual_fast(const Norm& n, double Tn, double w, double* d
 // the root of g on [lo, hi] (g(lo) = glo and g(hi) = ghi of opposite signs) by Newton
 // steps from the secant's guess, each kept inside the bracket (the bracket's secant, or its
 // middle, when a step leaves it); gd(x, &d) returns g(x) and writes g'(x). Done when
-// |g| <= tol or the bracket is down to rounding; NaN stops it where it is.
+// |g| <= tol, or after a step of at most `last_step` (quadratic convergence: the next step
+// would be of its square, below rounding; the caller checks the end state), or when the
+// bracket is down to rounding; NaN stops it where it is.
 template <class GD>
-double newton_bracketed(GD gd, double lo, double hi, double glo, double ghi, double tol) {
+double newton_bracketed(GD gd, double lo, double hi, double glo, double ghi, double tol, double last_step) {
   if (std::abs(glo) <= tol) return lo;
   if (std::abs(ghi) <= tol) return hi;
   double x = (lo * ghi - hi * glo) / (ghi - glo);
@@ -773,7 +776,9 @@ double newton_bracketed(GD gd, double lo, double hi, double glo, double ghi, dou
       ghi = gx;
     }
     if (hi - lo <= 4e-16 * std::max(std::abs(lo), std::abs(hi))) break;
-    x = d != 0 ? x - gx / d : lo - 1;  // (outside: the secant next)
+    const double next = d != 0 ? x - gx / d : lo - 1;  // (outside: the secant next)
+    if (std::abs(next - x) <= last_step && next > lo && next < hi) return next;
+    x = next;
   }
   return std::abs(glo) <= std::abs(ghi) ? lo : hi;
 }
@@ -825,7 +830,7 @@ bool fit_cruise(const Norm& n, double Tn, int grid, Seven& out) {
       *d = dg_dw * dw_du(u);
       return r;
     };
-    const double root = newton_bracketed(g, 0.0, 1.0, g_prev, gk, residual_tol(n, Tn));
+    const double root = newton_bracketed(g, 0.0, 1.0, g_prev, gk, residual_tol(n, Tn), 1e-9);
     cruise_residual(n, Tn, w_of(root), s);
     if (s.t[3] >= -kNegativeTime * Tn && fits(s, n, Tn)) {
       out = s;
@@ -1153,9 +1158,10 @@ Profile PhaseProfile::to_profile() const {
 void PhaseProfile::write_to(Profile& out) const {
   // phases of constant jerk: cubic segments
   out.rewrite_cubic(static_cast<size_t>(count), AfterEnd::frozen, [this](Segment* segs) {
+    static const char* const kBrakeNames[2] = {"brake", "brake-const"};
     for (int k = 0; k < count; ++k) {
       Segment& s = segs[k];
-      s.name = name(k);
+      s.name = k < brake_phases ? kBrakeNames[k] : kJerkNames[k - brake_phases];
       s.start = start[k];
       s.duration = t[k];
       s.c = {b[k].q, b[k].v, b[k].a / 2, j[k] / 6, 0, 0, 0, 0};
@@ -1297,13 +1303,14 @@ namespace {
 // a duration shorter than an allowed one by rounding only is taken as it (relative)
 constexpr double kRoundTol = 1e-12;
 
-// find_jerk_limited of a checked and prepared problem
-std::optional<PhaseProfile> find_prepared(const StateMove& m, const Prepared& pr, double T) {
+// find_jerk_limited of a checked and prepared problem, into out: whether one was found
+bool find_prepared(const StateMove& m, const Prepared& pr, double T, PhaseProfile& out) {
   const double Tn = (T - pr.t_brake) / pr.u.t;
-  if (!(Tn >= 0)) return std::nullopt;
+  if (!(Tn >= 0)) return false;
   Seven s;
-  if (fit_any(pr.n, Tn, s)) return build(m, pr.u, pr.br, s);
-  return std::nullopt;
+  if (!fit_any(pr.n, Tn, s)) return false;
+  build_into(m, pr.u, pr.br, s, out);
+  return true;
 }
 
 std::string allowed_durations(const DurationSet& d) {
@@ -1324,22 +1331,33 @@ std::string allowed_durations(const DurationSet& d) {
 
 Result<PhaseProfile> fit_jerk_limited(const StateMove& m, const KinematicLimits& l, const JerkLimitedPlan& plan,
                                       double T) {
+  PhaseProfile p;
+  if (auto e = fit_jerk_limited_into(m, l, plan, T, p)) return *e;
+  return p;
+}
+
+std::optional<Error> fit_jerk_limited_into(const StateMove& m, const KinematicLimits& l, const JerkLimitedPlan& plan,
+                                           double T, PhaseProfile& out) {
   const DurationSet& d = plan.durations;
   if (T < d.t_min * (1 - kRoundTol)) {
     return invalid("duration", T, "shorter than the minimum " + format_minimum(d.t_min) + " s of this move");
   }
-  if (T <= d.t_min) return plan.fastest;
+  if (T <= d.t_min) {
+    out = plan.fastest;
+    return std::nullopt;
+  }
   for (int i = 0; i < d.blocked_count; ++i) {
     const double left = d.blocked[i][0], right = d.blocked[i][1];
     if (std::abs(T - right) <= kRoundTol * right || (T < right && T > right * (1 - kRoundTol))) {
-      return plan.after_blocked[i];
+      out = plan.after_blocked[i];
+      return std::nullopt;
     }
     if (T > left * (1 + kRoundTol) && T < right) {
       return invalid("duration", T,
                      "inside a blocked interval of this move: its durations are " + allowed_durations(d) + " s");
     }
   }
-  if (auto p = find_prepared(m, std::bit_cast<Prepared>(plan.prepared), T)) return *p;
+  if (find_prepared(m, std::bit_cast<Prepared>(plan.prepared), T, out)) return std::nullopt;
   return Error{"duration = " + format_number(T) +
                ": no jerk-limited profile found for this duration (a numerical failure; please report the request: " +
                request_text(m, l) + ")"};
@@ -1349,7 +1367,9 @@ std::optional<PhaseProfile> find_jerk_limited(const StateMove& m, const Kinemati
   if (target_error(m, l) || far_beyond_error(m, l)) {
     return std::nullopt;
   }
-  return find_prepared(m, prepare(m, l), T);
+  PhaseProfile p;
+  if (find_prepared(m, prepare(m, l), T, p)) return p;
+  return std::nullopt;
 }
 
 }  // namespace trajsim::planners

@@ -360,13 +360,13 @@ bool plan_trapezoidal_synchronized(const std::vector<AxisRequest>& axes, std::op
   }
   // a duration of zero (every axis standing still) is each axis' own optimum; else T must be
   // a valid duration, checked once for all axes
-  AxisRequest timing;
-  if (T > 0) timing.duration = T;
-  if (validation_error(timing)) return false;
+  if (T > 0 && !supported_duration(T)) return false;
+  std::optional<double> common = std::nullopt;
+  if (T > 0) common = T;
   out.resize(axes.size());
   for (size_t i = 0; i < axes.size(); ++i) {
     const Axis& a = plan[i];
-    if (!timing.duration) {
+    if (!common) {
       build_into(a.r, a.best, a.b, out[i]);
       continue;
     }

@@ -40,4 +40,7 @@ Result<AxisRequest> validate(const AxisRequest& r);
 /// validate() without the copy: the error, or nothing when r is valid.
 std::optional<Error> validation_error(const AxisRequest& r);
 
+/// Whether a duration T [s] is one validation_error() accepts (between 1e-15 and 1e15).
+bool supported_duration(double T);
+
 }  // namespace trajsim::planners

@@ -143,6 +143,10 @@ std::optional<Error> plan_jerk_limited_into(const StateMove& m, const KinematicL
 Result<PhaseProfile> fit_jerk_limited(const StateMove& m, const KinematicLimits& l, const JerkLimitedPlan& plan,
                                       double T);
 
+/// fit_jerk_limited written into `out` (no copy of the profile): the error, or nothing.
+std::optional<Error> fit_jerk_limited_into(const StateMove& m, const KinematicLimits& l, const JerkLimitedPlan& plan,
+                                           double T, PhaseProfile& out);
+
 /// A profile of exactly duration T [s] found by the fitting cases, without consulting the
 /// allowed durations: what fit_jerk_limited does for a T it allows. For tests: there must be
 /// none below t_min nor inside a blocked interval.
