@@ -113,6 +113,23 @@ BENCHMARK_CAPTURE(plan_general, scurve_6axis, Family::scurve, 6)->Repetitions(5)
 BENCHMARK_CAPTURE(plan_general, scurve_1axis, Family::scurve, 1);
 BENCHMARK_CAPTURE(plan_general, trapezoidal_6axis, Family::trapezoidal, 6);
 
+// the same into one trajectory kept across iterations (plan_synchronized_into: its storage
+// reused, as Ruckig's calculate(input, trajectory) reuses its Trajectory)
+void plan_general_into(benchmark::State& state, Family f, int axes) {
+  const auto pool = general_problems(1024, axes, f == Family::trapezoidal);
+  size_t k = 0;
+  JointTrajectory traj;
+  for (auto _ : state) {
+    auto e = plan_synchronized_into(f, pool[k++ % pool.size()], traj);
+    benchmark::DoNotOptimize(e);
+    benchmark::DoNotOptimize(traj);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK_CAPTURE(plan_general_into, scurve_6axis, Family::scurve, 6)->Repetitions(5);
+BENCHMARK_CAPTURE(plan_general_into, scurve_1axis, Family::scurve, 1);
+BENCHMARK_CAPTURE(plan_general_into, trapezoidal_6axis, Family::trapezoidal, 6);
+
 // sampling q, v, a, j of a general-state 6-axis S-curve, one at(t) per 1 ms
 void sample_general_scurve_6axis(benchmark::State& state) {
   const auto traj = plan_synchronized(Family::scurve, general_problems(1, 6, false)[0]).value();

@@ -343,8 +343,8 @@ void none_acc_candidates(const Norm& n, int dir, Candidates& out) {
   // t^2 - 2 Au t + h <= 0 and t^2 - 2 Ad t - h <= 0 (widened by 1e-9 against rounding; the
   // lower roots without cancellation); no such t, no quartic to solve
   const double du = A1 * A1 - h, dd = A2 * A2 + h, widen = 1e-9 * (A1 + A2);
+  const double su = std::sqrt(std::max(0.0, du)), sd = std::sqrt(std::max(0.0, dd));
   if (du >= -widen * A1 && dd >= -widen * A2) {
-    const double su = std::sqrt(std::max(0.0, du)), sd = std::sqrt(std::max(0.0, dd));
     const double t_lo = std::max({0.0, a0 - af, h / (A1 + su), -h / (A2 + sd)}) - widen;
     const double t_hi = std::min({tmax, A1 + su, A2 + sd}) + widen;
     const double e = 2 * v0 - 2 * vf - a02 + af2;
@@ -370,8 +370,15 @@ void none_acc_candidates(const Norm& n, int dir, Candidates& out) {
     // c' = 24 t (2 t^2 - 3 Au t + k), k = c[2]/12
     double crit[3];
     const int nc = acc_critical_points(A1, c[2] / 12, crit);
-    // t5 = af - Au + t >= 0
-    quartic_roots(c, std::max(0.0, A1 - af - 1e-9), tmax, crit, nc, roots);
+    // t5 = af - Au + t >= 0; t2 >= 0 where t^2 - 2 Au t + h >= 0, outside (h/(Au + su), Au + su)
+    // when du > 0: a piece of [lo, tmax] on neither side of it is not searched
+    double lo = std::max(0.0, A1 - af - 1e-9), hi = tmax;
+    if (du > 0) {
+      const double below = h / (A1 + su) + widen, above = A1 + su - widen;
+      if (above > hi) hi = std::min(hi, below);
+      if (below < lo) lo = std::max(lo, above);
+    }
+    quartic_roots(c, lo, hi, crit, nc, roots);
     for (int i = 0; i < roots.n; ++i) {
       const double t = roots.x[i];
       make(A1 - a0, (t * t - 2 * A1 * t + h) / A1, t, 0, af - (A1 - t));
@@ -384,8 +391,15 @@ void none_acc_candidates(const Norm& n, int dir, Candidates& out) {
     const double c[5] = {c1, 0, 12 * (A2 * A2 + 2 * v0 - a02), -24 * A2, 12};
     double crit[3];
     const int nc = acc_critical_points(A2, c[2] / 12, crit);
-    // t1 = t - Ad - a0 >= 0
-    quartic_roots(c, std::max(0.0, A2 + a0 - 1e-9), tmax, crit, nc, roots);
+    // t1 = t - Ad - a0 >= 0; t4 >= 0 where t^2 - 2 Ad t - h >= 0, outside (-h/(Ad + sd), Ad + sd)
+    // when dd > 0 (as for acc0)
+    double lo = std::max(0.0, A2 + a0 - 1e-9), hi = tmax;
+    if (dd > 0) {
+      const double below = -h / (A2 + sd) + widen, above = A2 + sd - widen;
+      if (above > hi) hi = std::min(hi, below);
+      if (below < lo) lo = std::max(lo, above);
+    }
+    quartic_roots(c, lo, hi, crit, nc, roots);
     for (int i = 0; i < roots.n; ++i) {
       const double t = roots.x[i];
       make(t - A2 - a0, 0, t, (t * t - 2 * A2 * t - h) / A2, af + A2);
