@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian package trajsim builds, tests or renders with.
 # Idempotent and quiet: packages already present are skipped. Needs root (or sudo).
+#   tools/install-deps.sh [--slurm]   --slurm: also Slurm and munge, for a single-node
+#                                     cluster (tools/slurm-local.sh, tools/slurm-test.sh; CI)
 set -euo pipefail
 
 packages=(
@@ -24,6 +26,14 @@ packages=(
   clang libclang-rt-14-dev # tools/fuzz.sh: libFuzzer targets (fuzz/)
   clang-format             # tools/format-check.sh (.clang-format)
 )
+case "${1:-}" in
+  --slurm) packages+=(slurm-wlm munge) ;;  # slurmctld, slurmd, sbatch; authentication
+  "") ;;
+  *)
+    echo "install-deps: unknown option $1 (usage: tools/install-deps.sh [--slurm])" >&2
+    exit 2
+    ;;
+esac
 
 missing=()
 for p in "${packages[@]}"; do
