@@ -30,6 +30,7 @@ struct CheckOptions {
   std::vector<std::string> inputs;
   std::string junit, out;
   bool require_checks = false;
+  bool quiet = false;
   int jobs = 0;  // 0: the number of CPUs
 };
 
@@ -109,6 +110,12 @@ int run_check(const CheckOptions& o) {
   auto since = [](std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
+  // one progress line over every scenario's runs
+  std::size_t runs_total = 0, runs_before = 0;
+  for (const auto& s : scenarios) {
+    if (s && !s->checks.empty()) runs_total += sim::profiles_in_checks(*s).size();
+  }
+  RunProgress overall(runs_total, o.quiet);
   for (size_t i = 0; i < scenarios.size(); ++i) {
     const std::string stem = fs::path((*files)[i]).stem().string();
     if (!scenarios[i]) {
@@ -135,7 +142,12 @@ int run_check(const CheckOptions& o) {
     const std::string out = o.out.empty() ? (fs::path("output") / s.name).string()
                                           : (fs::path(o.out) / s.name).string();
     const auto t0 = std::chrono::steady_clock::now();
-    auto c = sim::compare_scenario(s, sim::profiles_in_checks(s), out, terminal_progress, cancel, jobs);
+    const auto profiles = sim::profiles_in_checks(s);
+    const auto progress = [&](std::size_t done, std::size_t, const std::string& what) {
+      overall.update(runs_before + done, s.name + " " + what);
+    };
+    auto c = sim::compare_scenario(s, profiles, out, progress, cancel, jobs);
+    runs_before += profiles.size();
     if (!c && sim::interrupted(cancel)) {
       return fail_or_interrupted("check", c.error(), cancel, "finished runs stay; no JUnit file was written");
     }
@@ -196,6 +208,8 @@ std::function<int()> add_check_command(CLI::App& app) {
   cmd->add_option("--junit", o->junit, "write JUnit XML here (one testcase per check)");
   cmd->add_option("--out", o->out, "output root (default output/)");
   cmd->add_flag("--require-checks", o->require_checks, "a scenario without checks fails");
+  cmd->add_flag("--quiet,-q", o->quiet,
+                "no progress line (one over every scenario's runs, with rate and ETA; shown only on a terminal)");
   cmd->add_option("--jobs,-j", o->jobs, "a scenario's profiles run at once (default: the number of CPUs)")
       ->check(CLI::Range(1, 4096));
   return [o] { return run_check(*o); };

@@ -71,13 +71,6 @@ int fail(const std::string& command, const Error& e) {
   return kExitBadInput;
 }
 
-void terminal_progress(std::size_t done, std::size_t total, const std::string& what) {
-  if (!isatty(fileno(stderr))) return;
-  std::fprintf(stderr, "\r  [%zu/%zu] %-40s", done, total, what.c_str());
-  if (done == total) std::fprintf(stderr, "\r%60s\r", "");
-  std::fflush(stderr);
-}
-
 Result<planners::Shaper> parse_shaper(const std::string& text) {
   const std::string flag = "--shaper = '" + text + "'";
   std::vector<std::string> parts;

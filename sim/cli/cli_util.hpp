@@ -1,5 +1,5 @@
-// Small helpers shared by the subcommands: list parsing, the exit-2 error line and the
-// progress line of compare and check.
+// Small helpers shared by the subcommands: list parsing and the exit-2 error line (the
+// progress line of the commands that run several runs: sweep_command.hpp).
 #pragma once
 
 #include <atomic>
@@ -39,10 +39,6 @@ inline constexpr int kExitInterrupted = 130;
 /// stays ("nothing was written").
 int fail_or_interrupted(const std::string& command, const Error& e, const std::atomic<bool>* cancel,
                         const std::string& kept);
-
-/// "  [done/total] what" on stderr, rewritten in place and cleared when done == total; only
-/// when stderr is a terminal.
-void terminal_progress(std::size_t done, std::size_t total, const std::string& what);
 
 /// For commands that simulate on several threads (sweep, tune, compare): every run allocates
 /// several mjData (~13 MB each: MuJoCo's stack and buffer) and frees them; glibc would map

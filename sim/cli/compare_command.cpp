@@ -73,8 +73,9 @@ int write_pareto(const sim::Scenario& s, const std::vector<double>& weights, boo
   auto rows = sim::pareto_scenario(s, weights);
   if (!rows) return fail("compare", rows.error());
   if (runs) {
-    const auto progress = [&](std::size_t i, std::size_t n) {
-      if (!quiet) terminal_progress(i, n, "pareto W_J=" + sim::format_value("%g", (*rows)[i].weight_jerk));
+    RunProgress overall(rows->size(), quiet);
+    const auto progress = [&](std::size_t i, std::size_t) {
+      overall.update(i, "pareto W_J=" + sim::format_value("%g", (*rows)[i].weight_jerk));
     };
     if (auto e = sim::pareto_physics(s, *rows, (fs::path(out) / "pareto").string(), progress, cancel))
       return fail_or_interrupted("compare", *e, cancel, "the comparison is complete; no Pareto table was written");
@@ -109,9 +110,8 @@ int run_compare(const CompareOptions& o) {
   // the profiles' runs on this many threads (the tables are the same whatever it is)
   const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (jobs > 1) serve_large_blocks_from_the_heap();
-  const auto progress = [&o](size_t done, size_t total, const std::string& what) {
-    if (!o.render.quiet) terminal_progress(done, total, what);
-  };
+  RunProgress overall(profiles.size(), o.render.quiet);
+  const auto progress = [&overall](size_t done, size_t, const std::string& what) { overall.update(done, what); };
   const bool rendering = o.render.render || o.render.frames;
   auto render = render_options(o.render, *s);
   if (!render) return fail("compare", render.error());
@@ -130,7 +130,7 @@ int run_compare(const CompareOptions& o) {
     so.jobs = jobs;
     so.cancel = cancel;
     if (!o.render.quiet) {
-      so.progress = [](const sim::SweepProgress& p) { terminal_progress(p.done, p.pending, p.last); };
+      so.progress = [](const sim::SweepProgress& p) { sweep_progress_line(p, ""); };
     }
     auto r = sim::compare_sweep(*s, *spec, profiles, so);
     if (!r) return fail_or_interrupted("compare", r.error(), cancel, "finished runs stay; no table was written");

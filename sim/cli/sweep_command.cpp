@@ -50,7 +50,7 @@ std::string clock_text(double s) {
 
 }  // namespace
 
-void sweep_progress_line(const sim::SweepProgress& p, const std::string& prefix) {
+std::string progress_text(const sim::SweepProgress& p, const std::string& prefix) {
   const double rate = p.elapsed_s > 0 ? p.done / p.elapsed_s : 0;
   const double eta = rate > 0 ? (p.pending - p.done) / rate : 0;
   std::string line = prefix + "[" + std::to_string(p.done) + "/" + std::to_string(p.pending) + "] " +
@@ -61,9 +61,26 @@ void sweep_progress_line(const sim::SweepProgress& p, const std::string& prefix)
   if (p.failed) line += " (" + std::to_string(p.failed) + " failed)";
   line += "  " + p.last;
   if (line.size() > 100) line.resize(100);
-  std::fprintf(stderr, "\r%-100s", line.c_str());
+  return line;
+}
+
+void sweep_progress_line(const sim::SweepProgress& p, const std::string& prefix) {
+  std::fprintf(stderr, "\r%-100s", progress_text(p, prefix).c_str());
   if (p.done == p.pending) std::fprintf(stderr, "\r%100s\r", "");
   std::fflush(stderr);
+}
+
+RunProgress::RunProgress(std::size_t total, bool quiet)
+    : enabled_(!quiet && isatty(fileno(stderr))), t0_(std::chrono::steady_clock::now()) {
+  p_.pending = total;
+}
+
+void RunProgress::update(std::size_t done, const std::string& what) {
+  if (!enabled_) return;
+  p_.done = done;
+  p_.last = what;
+  p_.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+  sweep_progress_line(p_, "");
 }
 
 const std::atomic<bool>* cancel_on_signals() {

@@ -54,6 +54,32 @@ TEST(CheckCommandTest, CheckExitCodesAndJunit) {
   EXPECT_EQ(bad.status, 2);
 }
 
+TEST(CheckCommandTest, OneProgressLineOverEveryScenarioOnATerminal) {
+  // two scenarios checking quintic and trapezoidal, and quintic: 3 runs in all. Under
+  // script(1) stderr is a terminal: the line counts all three with a rate and an ETA;
+  // with -q, or without a terminal, there is none
+  const std::string dir = temp("check_progress");
+  fs::create_directories(dir + "/in");
+  std::string text = read(source_dir() + "/scenarios/scara_p2p.yaml");
+  text.replace(text.find("../models"), 9, source_dir() + "/models");
+  std::ofstream(dir + "/in/a.yaml") << text << "checks:\n  - metric: settling.overshoot\n    profile: quintic\n"
+                                    << "    max: 1.0\n  - metric: settling.overshoot\n    profile: trapezoidal\n"
+                                    << "    max: 10.0\n";
+  std::ofstream(dir + "/in/b.yaml") << text
+                                    << "checks:\n  - metric: settling.overshoot\n    profile: quintic\n    max: 1.0\n";
+  const std::string check = bin() + " check " + dir + "/in --jobs 1 --out " + dir + "/out";
+  auto tty = run_command("script -qec '" + check + "' /dev/null");
+  EXPECT_EQ(tty.status, 0) << tty.out << tty.err;
+  for (const char* part : {"[1/3] 33% ", "[2/3] 66% ", "[3/3] 100% ", " runs/s ETA ", "scara_p2p quintic"}) {
+    EXPECT_NE(tty.out.find(part), std::string::npos) << part << " in: " << tty.out;
+  }
+  auto quiet = run_command("script -qec '" + check + " -q' /dev/null");
+  EXPECT_EQ(quiet.status, 0) << quiet.out << quiet.err;
+  EXPECT_EQ(quiet.out.find("runs/s"), std::string::npos) << quiet.out;
+  auto piped = run_command(check);
+  EXPECT_EQ(piped.err.find("runs/s"), std::string::npos) << piped.err;
+}
+
 TEST(CheckCommandTest, ABrokenScenarioIsAnErrorCaseAndTheRestStillRun) {
   // a directory of four: one passing, one malformed YAML, one with a plan it cannot make, one
   // without checks
