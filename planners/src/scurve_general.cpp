@@ -74,6 +74,9 @@ constexpr double kLimitTol = 1e-12;
 constexpr double kEndTol = 1e-9;
 // a start beyond a limit by more than this factor is refused (see plan_jerk_limited_into)
 constexpr double kFarBeyond = 1e6;
+// a lower limit more than this factor from the upper one, either way, is refused (see
+// far_beyond_error)
+constexpr double kAsymmetry = 1e3;
 // two extremal durations this close (relative) are one profile found by two cases
 constexpr double kSameDuration = 1e-10;
 
@@ -1219,6 +1222,26 @@ namespace {
 
 std::optional<Error> far_beyond_error(const StateMove& m, const KinematicLimits& l) {
   const double vlo = l.v_lower(), alo = l.a_lower();
+  // limits so asymmetric that a state within them is far beyond the other side, in the units
+  // of amax and jmax the solver works in (found by fuzz_planners: amin = -0.5 against amax =
+  // 1e-13, a0 = -0.124 within them, planned 2.8e19 s and ending 3.5e12 away from the
+  // target). Within a ratio R of each other, a start at the far limit leaves a residue of
+  // ~R eps in the acceleration, held over a plateau of up to ~R in velocity: R^2 eps, 1e-10
+  // of the move at R = 1e3, below the end states' 1e-9
+  // (symmetric limits, the usual case: nothing to check)
+  if (l.vmin != 0 || l.amin != 0) {
+    const std::pair<const char*, double> minima[] = {{"vmin", vlo}, {"amin", alo}};
+    const double maxima[] = {l.vmax, l.amax};
+    for (int k = 0; k < 2; ++k) {
+      const double lo = -minima[k].second, hi = maxima[k];
+      if (lo > kAsymmetry * hi || lo * kAsymmetry < hi) {
+        return invalid(minima[k].first, minima[k].second,
+                       std::string(lo > hi ? "more than 1000 times " : "less than 1/1000 of ") +
+                           (k == 0 ? "vmax = " : "amax = ") + format_number(hi) +
+                           " in magnitude (too asymmetric to plan exactly)");
+      }
+    }
+  }
   if (m.v0 > kFarBeyond * l.vmax || m.v0 < kFarBeyond * vlo) {
     const bool up = m.v0 > 0;
     return invalid("v0", m.v0,

@@ -115,6 +115,36 @@ TEST(SCurveGeneral, TargetOutsideTheLimitsIsRefused) {
   EXPECT_NE(p.error().message.find("af = -1: the target cannot be reached within vmax = 1"), std::string::npos);
 }
 
+TEST(SCurveGeneral, LimitsMoreThan1000TimesApartAreRefused) {
+  // the fuzzer's input (fuzz/regressions/fuzz_planners/scurve_asymmetric_limits_1e12_apart):
+  // vmin = -0.3 against vmax = 1.04e-13 (and amin = -0.5 against amax = 1.04e-13); it had
+  // been planned in 2.8e19 s, ending 3.5e12 away from its target
+  const StateMove fuzz = move(-1.8325508488593162e-06, -1.8325506472120096e-06, -0.12401960771580442,
+                              -1.8325506472120096e-06, -1.8325506472120096e-06, 1.0387856152602562e-13);
+  auto p = plan_jerk_limited(fuzz, {1.0387856152602562e-13, 1.0387856152602562e-13, 10.000000000029212, -0.3, -0.5});
+  ASSERT_FALSE(p);
+  EXPECT_NE(p.error().message.find("vmin = -0.3: more than 1000 times vmax = 1.0387856152602562e-13 in magnitude "
+                                   "(too asymmetric to plan exactly)"),
+            std::string::npos)
+      << p.error().message;
+  // each side, each limit: 1000 times apart is planned, beyond it is refused
+  const StateMove m = move(0, 0, 0, 1, 0, 0);
+  EXPECT_TRUE(plan_jerk_limited(m, {1, 1, 1, -1e3, 0}));
+  EXPECT_TRUE(plan_jerk_limited(m, {1, 1, 1, -1e-3, 0}));
+  EXPECT_TRUE(plan_jerk_limited(m, {1, 1, 1, 0, -1e3}));
+  EXPECT_TRUE(plan_jerk_limited(m, {1, 1, 1, 0, -1e-3}));
+  const std::pair<KinematicLimits, const char*> refused[] = {
+      {{1, 1, 1, -2e3, 0}, "vmin = -2000: more than 1000 times vmax = 1"},
+      {{1, 1, 1, -5e-4, 0}, "vmin = -0.0005: less than 1/1000 of vmax = 1"},
+      {{1, 1, 1, 0, -2e3}, "amin = -2000: more than 1000 times amax = 1"},
+      {{1, 1, 1, 0, -5e-4}, "amin = -0.0005: less than 1/1000 of amax = 1"}};
+  for (const auto& [l, text] : refused) {
+    auto r = plan_jerk_limited(m, l);
+    ASSERT_FALSE(r) << text;
+    EXPECT_NE(r.error().message.find(text), std::string::npos) << r.error().message;
+  }
+}
+
 TEST(SCurveGeneral, FitsAndRefusals) {
   // the cruising start of CruisingStartStops fitted to 5 s: allowed (every duration from 4 s),
   // the end state met; below the minimum refused with it in the message

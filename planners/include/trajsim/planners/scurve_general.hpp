@@ -131,7 +131,9 @@ struct JerkLimitedPlan {
 /// The time-optimal jerk-limited move and its allowed durations. Errors: a target state
 /// outside the limits (|vf| > vmax, |af| > amax, or a target that cannot be reached without
 /// exceeding vmax: its velocity at zero acceleration, vf - af|af|/(2 jmax), is out of range),
-/// or no profile found (a numerical failure, reported, never expected).
+/// a start more than 1e6 times beyond a limit, a minimum more than 1000 times its maximum
+/// in magnitude or less than 1/1000 of it (too far, or too asymmetric, to plan exactly), or
+/// no profile found (a numerical failure, reported, never expected).
 Result<JerkLimitedPlan> plan_jerk_limited(const StateMove& m, const KinematicLimits& l);
 
 /// plan_jerk_limited written into `plan` (no copy of its profiles): the error, or nothing.
