@@ -79,6 +79,8 @@ int write_pareto(const sim::Scenario& s, const std::vector<double>& weights, boo
     };
     if (auto e = sim::pareto_physics(s, *rows, (fs::path(out) / "pareto").string(), progress, cancel))
       return fail_or_interrupted("compare", *e, cancel, "the comparison is complete; no Pareto table was written");
+    // (progress comes before each run: the last one's end clears the line)
+    overall.update(rows->size(), "pareto done");
   }
   const std::string md = sim::pareto_markdown(s.name, *rows);
   for (const auto& [name, text] : {std::pair{"pareto.csv", sim::pareto_csv(*rows)}, {"pareto.md", md}}) {
