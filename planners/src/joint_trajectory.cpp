@@ -15,6 +15,11 @@ JointTrajectory::JointTrajectory(std::vector<Profile> axes) : axes_(std::move(ax
   set_duration();
 }
 
+void JointTrajectory::clear() {
+  axes_.clear();
+  duration_ = 0;
+}
+
 void JointTrajectory::set_duration() {
   duration_ = 0;
   for (const Profile& p : axes_) duration_ = std::max(duration_, p.duration());
@@ -89,8 +94,7 @@ Result<JointTrajectory> plan_synchronized_general(Family f, const std::vector<Ax
 std::optional<Error> plan_synchronized_into(Family f, const std::vector<AxisRequest>& axes, JointTrajectory& out,
                                             std::optional<double> duration) {
   if (axes.empty()) {
-    out.axes_.clear();
-    out.duration_ = 0;
+    out.clear();
     return Error{"axes: at least one axis is required"};
   }
   // the S-curve and the trapezoid in one pass, into out's profiles; an invalid request takes
@@ -102,8 +106,7 @@ std::optional<Error> plan_synchronized_into(Family f, const std::vector<AxisRequ
   }
   auto t = plan_synchronized_general(f, axes, duration);
   if (!t) {
-    out.axes_.clear();
-    out.duration_ = 0;
+    out.clear();
     return t.error();
   }
   out = std::move(*t);

@@ -15,9 +15,11 @@ constexpr double kSmallest = 1e-15, kLargest = 1e15;
 bool supported(double x) { return x == 0 || (std::abs(x) >= kSmallest && std::abs(x) <= kLargest); }
 
 // unset, or positive, finite and supported
-bool supported_positive(const std::optional<double>& x) { return !x || (*x >= kSmallest && *x <= kLargest); }
+bool supported_positive(const std::optional<double>& x) { return !x || supported_duration(*x); }
 
 }  // namespace
+
+bool supported_duration(double T) { return T >= kSmallest && T <= kLargest; }
 
 std::optional<Error> validation_error(const AxisRequest& r) {
   // a valid request in one pass of comparisons (supported() fails NaN and infinity too); the
@@ -52,8 +54,6 @@ std::optional<Error> validation_error(const AxisRequest& r) {
   if (r.limits.amin && !r.limits.amax) return invalid("amin", *r.limits.amin, "needs amax (the upper limit) too");
   return std::nullopt;
 }
-
-bool supported_duration(double T) { return T >= kSmallest && T <= kLargest; }
 
 Result<AxisRequest> validate(const AxisRequest& r) {
   if (auto e = validation_error(r)) return *e;

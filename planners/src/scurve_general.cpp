@@ -82,6 +82,7 @@ constexpr double kSameDuration = 1e-10;
 
 const char* const kJerkNames[7] = {"acc-jerk-in", "acc-const", "acc-jerk-out", "cruise",
                                    "dec-jerk-in", "dec-const", "dec-jerk-out"};
+const char* const kBrakeNames[2] = {"brake", "brake-const"};
 
 // the normalized problem (after the brake): start (v0, a0), target (vf, af), distance pd,
 // limits -Vd <= v <= Vu and -Ad <= a <= Au (all four positive; Au = 1 as given, the
@@ -325,6 +326,14 @@ int acc_critical_points(double A, double k, double* x) {
   return n;
 }
 
+// [lo, hi] narrowed to the side of the gap (below, above) it reaches: a search interval
+// that lies on one side of the gap keeps only that side; one on neither side becomes empty
+// (lo > hi); one on both is kept whole
+inline void outside_gap(double below, double above, double& lo, double& hi) {
+  if (above > hi) hi = std::min(hi, below);
+  if (below < lo) lo = std::max(lo, above);
+}
+
 // the profiles without a cruise (direction +1): none, acc0, acc1, acc0_acc1
 void none_acc_candidates(const Norm& n, int dir, Candidates& out) {
   const double v0 = n.v0, a0 = n.a0, vf = n.vf, af = n.af, pd = n.pd, A1 = n.Au, A2 = n.Ad;
@@ -376,11 +385,7 @@ void none_acc_candidates(const Norm& n, int dir, Candidates& out) {
     // t5 = af - Au + t >= 0; t2 >= 0 where t^2 - 2 Au t + h >= 0, outside (h/(Au + su), Au + su)
     // when du > 0: a piece of [lo, tmax] on neither side of it is not searched
     double lo = std::max(0.0, A1 - af - 1e-9), hi = tmax;
-    if (du > 0) {
-      const double below = h / (A1 + su) + widen, above = A1 + su - widen;
-      if (above > hi) hi = std::min(hi, below);
-      if (below < lo) lo = std::max(lo, above);
-    }
+    if (du > 0) outside_gap(h / (A1 + su) + widen, A1 + su - widen, lo, hi);
     quartic_roots(c, lo, hi, crit, nc, roots);
     for (int i = 0; i < roots.n; ++i) {
       const double t = roots.x[i];
@@ -397,11 +402,7 @@ void none_acc_candidates(const Norm& n, int dir, Candidates& out) {
     // t1 = t - Ad - a0 >= 0; t4 >= 0 where t^2 - 2 Ad t - h >= 0, outside (-h/(Ad + sd), Ad + sd)
     // when dd > 0 (as for acc0)
     double lo = std::max(0.0, A2 + a0 - 1e-9), hi = tmax;
-    if (dd > 0) {
-      const double below = -h / (A2 + sd) + widen, above = A2 + sd - widen;
-      if (above > hi) hi = std::min(hi, below);
-      if (below < lo) lo = std::max(lo, above);
-    }
+    if (dd > 0) outside_gap(-h / (A2 + sd) + widen, A2 + sd - widen, lo, hi);
     quartic_roots(c, lo, hi, crit, nc, roots);
     for (int i = 0; i < roots.n; ++i) {
       const double t = roots.x[i];
@@ -1161,7 +1162,7 @@ State PhaseProfile::at(double t) const {
 }
 
 const char* PhaseProfile::name(int k) const {
-  if (k < brake_phases) return k == 0 ? "brake" : "brake-const";
+  if (k < brake_phases) return kBrakeNames[k];
   const int i = k - brake_phases;
   return i < 7 ? kJerkNames[i] : "?";
 }
@@ -1175,7 +1176,6 @@ Profile PhaseProfile::to_profile() const {
 void PhaseProfile::write_to(Profile& out) const {
   // phases of constant jerk: cubic segments
   out.rewrite_cubic(static_cast<size_t>(count), AfterEnd::frozen, [this](Segment* segs) {
-    static const char* const kBrakeNames[2] = {"brake", "brake-const"};
     for (int k = 0; k < count; ++k) {
       Segment& s = segs[k];
       s.name = k < brake_phases ? kBrakeNames[k] : kJerkNames[k - brake_phases];

@@ -38,6 +38,8 @@ class JointTrajectory {
                                                      JointTrajectory& out, std::optional<double> duration);
   // duration_ from axes_, with the constructor's check of equal durations
   void set_duration();
+  // no axes, duration 0 (a plan into it that failed)
+  void clear();
 
   std::vector<Profile> axes_;
   double duration_ = 0;
