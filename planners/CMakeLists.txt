@@ -17,6 +17,7 @@ add_library(trajsim_planners
   src/bspline5_optimizer.cpp
   src/shaper.cpp
   src/stop.cpp
+  src/topp.cpp
 )
 add_library(trajsim::planners ALIAS trajsim_planners)
 if(TRAJSIM_FUZZ)
@@ -26,7 +27,7 @@ if(TRAJSIM_FUZZ)
   # uninstrumented: instrumented, its sanitizer tests ran 2x slower
   set_source_files_properties(src/result.cpp src/request.cpp src/profile.cpp src/polynomial.cpp
     src/trapezoidal.cpp src/scurve.cpp src/scurve_general.cpp src/planner.cpp src/joint_trajectory.cpp src/via_points.cpp
-    src/kinematics.cpp src/ur5_ik.cpp src/shaper.cpp src/stop.cpp
+    src/kinematics.cpp src/ur5_ik.cpp src/shaper.cpp src/stop.cpp src/topp.cpp
     PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link SKIP_PRECOMPILE_HEADERS ON)
 endif()
 set_target_properties(trajsim_planners PROPERTIES EXPORT_NAME planners OUTPUT_NAME trajsim_planners)

@@ -15,6 +15,7 @@ set(planner_tests
   result_test
   shaper_test
   stop_test
+  topp_test
 )
 foreach(t IN LISTS planner_tests)
   trajsim_add_test(${t} SOURCES ${t}.cpp LIBS trajsim::planners LABEL unit)
