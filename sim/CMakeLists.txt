@@ -91,7 +91,7 @@ if(TRAJSIM_BUILD_SIM)
     body_kinematics.cpp compliance.cpp
     PUBLIC trajsim::scenario mujoco::mujoco Eigen3::Eigen
     PRIVATE trajsim::io urdfdom::urdfdom_model assimp::assimp)
-  trajsim_add_area(physics SOURCES controller.cpp runner.cpp modal.cpp
+  trajsim_add_area(physics SOURCES controller.cpp runner.cpp modal.cpp path_dynamics.cpp
     PUBLIC trajsim::model trajsim::metrics)
   trajsim_add_area(records SOURCES h5_recorder.cpp summary.cpp results_table.cpp sha256.cpp
     PUBLIC trajsim::metrics trajsim::io nlohmann_json::nlohmann_json PRIVATE HDF5::HDF5 OpenSSL::Crypto)

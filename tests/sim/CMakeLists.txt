@@ -43,6 +43,7 @@ trajsim_sim_test(model compliance_test LIBS trajsim::campaign LABEL physics)
 trajsim_sim_test(physics runner_test LIBS trajsim::physics LABEL physics)
 trajsim_sim_test(physics modal_test LIBS trajsim::campaign LABEL physics)
 trajsim_sim_test(physics controller_test LIBS trajsim::physics LABEL physics)
+trajsim_sim_test(physics path_dynamics_test LIBS trajsim::physics LABEL physics)
 # the runner against the closed-form damped oscillator (no source of its own: a cross-check)
 trajsim_sim_test(physics oscillator_test LIBS trajsim::campaign LABEL physics)
 
