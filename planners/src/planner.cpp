@@ -30,6 +30,7 @@ const char* name(PathFamily f) {
     case PathFamily::lspb: return "lspb";
     case PathFamily::bspline5: return "bspline5";
     case PathFamily::scurve: return "scurve";
+    case PathFamily::topp: return "topp";
   }
   return "?";
 }

@@ -306,6 +306,7 @@ Result<ToppPlan> plan_topp(const JointTrajectory& path, const ToppLimits& limits
       const double sd0 = std::sqrt(x0);
       // time from s0 to s within the interval (constant u), stable in both signs of u
       const auto tau = [&](double s) {
+        if (s <= s0) return 0.0;
         if (s >= s1) return plan.t[i + 1] - plan.t[i];
         return 2 * (s - s0) / (sd0 + std::sqrt(std::max(0.0, x0 + 2 * u * (s - s0))));
       };

@@ -15,11 +15,13 @@
 #include "cli_util.hpp"
 #include "trajsim/io/atomic_path.hpp"
 #include "trajsim/planners/joint_trajectory.hpp"
+#include "trajsim/planners/kinematics.hpp"
 #include "trajsim/planners/planner.hpp"
 #include "trajsim/planners/polynomial.hpp"
 #include "trajsim/planners/bspline5.hpp"
 #include "trajsim/planners/bspline5_optimizer.hpp"
 #include "trajsim/planners/shaper.hpp"
+#include "trajsim/planners/topp.hpp"
 #include "trajsim/planners/via_points.hpp"
 
 namespace trajsim::cli {
@@ -123,6 +125,22 @@ Result<JointTrajectory> plan_point_to_point(Family family, const PlanOptions& o)
   return planners::plan_synchronized(family, std::move(axes), o.duration);
 }
 
+// topp: the cubic spline through the via points at their times, time-optimal along it within
+// --vmax and --amax (both required: they bound the path speed)
+Result<JointTrajectory> plan_topp_via(const planners::ViaPoints& via, const PlanOptions& o) {
+  const std::size_t n = via.points.front().size();
+  if (o.vmax.empty() || o.amax.empty()) return Error{"--vmax and --amax: required for topp"};
+  auto vmax = axis_values("--vmax", o.vmax, n, 0);
+  if (!vmax) return vmax.error();
+  auto amax = axis_values("--amax", o.amax, n, 0);
+  if (!amax) return amax.error();
+  auto path = planners::plan_cubic_spline(via);
+  if (!path) return path.error();
+  auto plan = planners::plan_topp(*path, {*vmax, *amax, {}});
+  if (!plan) return plan.error();
+  return std::move(plan->trajectory);
+}
+
 // via points: --via holds the interior points; --q0/--qf the ends
 Result<JointTrajectory> plan_via(planners::PathFamily family, const PlanOptions& o) {
   using planners::PathFamily;
@@ -150,7 +168,9 @@ Result<JointTrajectory> plan_via(planners::PathFamily family, const PlanOptions&
         "--times: not for scurve through via points (its segments are time-optimal between the via "
         "states of the bspline5 optimum under --vmax --amax --jmax)"};
   }
-  const bool optimized = (family == PathFamily::bspline5 || family == PathFamily::scurve) && o.times.empty();
+  const bool optimized = (family == PathFamily::bspline5 || family == PathFamily::scurve ||
+                          family == PathFamily::topp) &&
+                         o.times.empty();
   const std::size_t most = optimized ? planners::kMaxOptimizedViaPoints : planners::kMaxViaPoints;
   if (via.points.size() > most) {
     return Error{"--via: " + std::to_string(via.points.size() - 2) + " points (" + std::to_string(via.points.size()) +
@@ -188,6 +208,7 @@ Result<JointTrajectory> plan_via(planners::PathFamily family, const PlanOptions&
     if (family == PathFamily::scurve) {
       return planners::plan_scurve_via(planners::via_states(opt->trajectory, opt->times), limits);
     }
+    if (family == PathFamily::topp) return plan_topp_via(via, o);
     return planners::plan_bspline5(via);
   }
   if (o.times.empty()) return Error{"--times: required for " + o.profile + " (one time per point, from 0)"};
@@ -211,6 +232,7 @@ Result<JointTrajectory> plan_via(planners::PathFamily family, const PlanOptions&
     }
     case PathFamily::bspline5: return planners::plan_bspline5(via);
     case PathFamily::scurve: break;  // refused above with --times
+    case PathFamily::topp: return plan_topp_via(via, o);
     case PathFamily::lspb: {
       if (o.blend.empty()) return Error{"--blend: required for lspb (one blend time, or one per point) [s]"};
       auto blends = parse_list("--blend", o.blend);
@@ -245,8 +267,19 @@ std::string shown(double x) {
   return buf;
 }
 
-void print_table(const JointTrajectory& traj, const std::string& profile) {
+// a table lists at most this many phases of an axis (a topp plan has one or two per grid
+// interval: the count is given instead, --json lists them all)
+constexpr std::size_t kMostPhasesShown = 40;
+
+void print_table(const JointTrajectory& traj, const std::string& profile, bool path) {
   std::printf("%s: duration %s s\n", profile.c_str(), shown(traj.duration()).c_str());
+  if (path && traj.size() == 6) {
+    // the cheat sheet's figure of a path: how near a singularity it passes (a six-joint path
+    // is read as the UR5's, kUr5Dh; the same 2000 samples a run's report takes)
+    const auto scan = planners::scan_singularities(planners::kUr5Dh, traj, 2000);
+    std::printf("min manipulability %s m^3 at t = %s s (as the UR5's joints: DH of planners/kinematics.hpp)\n",
+                shown(scan.min_manipulability).c_str(), shown(scan.time).c_str());
+  }
   for (size_t i = 0; i < traj.size(); ++i) {
     const Profile& p = traj.axis(i);
     const auto pk = p.peaks();
@@ -256,6 +289,10 @@ void print_table(const JointTrajectory& traj, const std::string& profile) {
     if (const double step = largest_acceleration_step(p); step > 0) {
       std::printf("  largest acceleration step %s (a jerk impulse; |j| is the peak between the steps)\n",
                   shown(step).c_str());
+    }
+    if (p.segments().size() > kMostPhasesShown) {
+      std::printf("  %zu phases '%s' (--json lists them)\n", p.segments().size(), p.segments().front().name);
+      continue;
     }
     std::printf("  %-14s %-22s %-22s\n", "phase", "start [s]", "duration [s]");
     for (const auto& s : p.segments()) {
@@ -379,7 +416,7 @@ int run_plan(const PlanOptions& o) {
       }
       std::printf("\n");
     }
-    print_table(*traj, label);
+    print_table(*traj, label, path_family && (!family || !o.via.empty()));
   }
   return 0;
 }
@@ -399,12 +436,15 @@ std::function<int()> add_plan_command(CLI::App& app) {
       "without --times chooses them: min W_T T + W_J sum int jerk^2 under --vmax/--amax/--jmax.\n"
       "scurve with --via: jerk-limited segments through the via points, each time-optimal between\n"
       "the via states (q, v, a) of that bspline5 optimum (no --times; --vmax --amax --jmax needed).\n"
+      "topp: the cubic spline through the via points (at --times, else at that bspline5 optimum's\n"
+      "times) traversed time-optimally within --vmax and --amax (TOPP-RA, 1000 grid intervals;\n"
+      "with a robot's torque limits: a path scenario's topp profile).\n"
       "--shaper zvd:9.8:0.04 convolves the move with an input shaper for a 9.8 Hz mode of damping\n"
       "ratio 0.04 (the move ends later by the shaper's length); the impulses are printed first.\n"
       "A shaped polynomial has many segments: its one-segment coefficients are not printed.\n"
       "Exit status: 0 ok, 2 bad input (one line on stderr naming the field and the rule).");
   plan->add_option("--profile", o->profile,
-                   "cubic | quintic | septic | trapezoidal | scurve | cubic_spline | lspb | bspline5")
+                   "cubic | quintic | septic | trapezoidal | scurve | cubic_spline | lspb | bspline5 | topp")
       ->required();
   plan->add_option("--q0", o->q0, "start position(s)");
   plan->add_option("--qf", o->qf, "end position(s)");
@@ -418,7 +458,8 @@ std::function<int()> add_plan_command(CLI::App& app) {
   plan->add_option("--jmax", o->jmax, "jerk limit(s)");
   plan->add_option("--vmin", o->vmin, "lower velocity limit(s), negative (scurve only; default -vmax)");
   plan->add_option("--amin", o->amin, "lower acceleration limit(s), negative (scurve only; default -amax)");
-  plan->add_option("--via", o->via, "interior via points for cubic_spline / lspb / bspline5 / scurve: 'q,q;q,q'");
+  plan->add_option("--via", o->via,
+                   "interior via points for cubic_spline / lspb / bspline5 / scurve / topp: 'q,q;q,q'");
   plan->add_option("--times", o->times, "via-point times [s], from 0, one per point including the ends");
   plan->add_option("--blend", o->blend, "LSPB blend time(s) [s]: one, or one per point");
   plan->add_option("--weight-time", o->weight_time, "bspline5 optimizer: W_T [1/s] (default 1)");

@@ -149,7 +149,7 @@ std::function<int()> add_run_command(CLI::App& app) {
   run->add_option("scenario", o->scenario, "scenario YAML file")->required();
   run->add_option("--profile,--profiles", o->profile,
                   "profile to run instead of the scenario's (cubic quintic septic trapezoidal scurve; "
-                  "path scenarios: cubic_spline lspb bspline5 scurve); one (several: trajsim compare)");
+                  "path scenarios: cubic_spline lspb bspline5 scurve topp); one (several: trajsim compare)");
   run->add_option("--out", o->out, "output directory");
   run->add_flag("--strict", o->strict, "exit 1 when the verdict raises a flag (the files are still written)");
   add_render_flags(*run, o->render);

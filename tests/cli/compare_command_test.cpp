@@ -55,9 +55,9 @@ TEST(CompareCommandTest, OmegaCompareWritesTheTablesAndThePareto) {
   auto r = run_command(bin() + " compare " + source_dir() + "/scenarios/omega_ur5.yaml --pareto 0,0.001 --out " + out);
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(read(out + "/comparison.json"));
-  ASSERT_EQ(j["runs"].size(), 4u);
-  const char* profiles[] = {"cubic_spline", "lspb", "bspline5", "scurve"};
-  for (size_t i = 0; i < 4; ++i) {
+  ASSERT_EQ(j["runs"].size(), 5u);
+  const char* profiles[] = {"cubic_spline", "lspb", "bspline5", "scurve", "topp"};
+  for (size_t i = 0; i < 5; ++i) {
     EXPECT_EQ(j["runs"][i]["profile"], profiles[i]);
     // equal execution time, but for the S-curve: time-optimal between the optimum's via states
     if (i < 3) {
@@ -93,6 +93,11 @@ TEST(CompareCommandTest, OmegaCompareWritesTheTablesAndThePareto) {
   EXPECT_LT(field(w0, 2), field(w1, 2));
   EXPECT_GT(field(w0, 3), field(w1, 3));
   EXPECT_NEAR(field(w0, 4), 30.0, 1e-3);
+  // topp, time-optimal along the cubic spline's path within vmax and amax (no jerk limit): faster
+  // than the S-curve through the via states and than bspline5's fastest under jmax (W_J = 0)
+  const double topp = j["runs"][4]["move_time"].get<double>();
+  EXPECT_LT(topp, j["runs"][3]["move_time"].get<double>());
+  EXPECT_LT(topp, field(w0, 2));
   // --pareto on a point-to-point scenario is bad input
   auto bad = run_command(bin() + " compare " + source_dir() + "/scenarios/scara_p2p.yaml --pareto 0 --out " +
                          temp("p"));

@@ -39,6 +39,28 @@ TEST(PlanCommandTest, TextbookTrapezoidAsJson) {
   EXPECT_FALSE(j.contains("coefficients"));
 }
 
+TEST(PlanCommandTest, ToppThroughViaPoints) {
+  // one joint through 0, 0.75, 1.5: any timing of the path is a motion of the joint from 0 to
+  // 1.5, so the time-optimal one within 1 and 2 is the trapezoid, T = 1.5 / 1 + 1 / 2 = 2 s. The
+  // spline's tangent vanishes at its ends (zero end velocities) and TOPP-RA's error is of first
+  // order: measured 2.00812 s at the 1000 grid intervals plan uses; the peaks pass the limits
+  // between grid points by 3.6e-6 (velocity) and 6.4e-8 (acceleration) relative.
+  auto r = run_command(plan("--profile topp --q0 0 --via 0.75 --qf 1.5 --times 0,1,2 --vmax 1 --amax 2 --json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["duration"].get<double>(), 2.0, 1e-2);
+  EXPECT_GT(j["duration"].get<double>(), 2.0);
+  EXPECT_NEAR(j["peak"]["velocity"].get<double>(), 1.0, 1e-5);
+  EXPECT_NEAR(j["peak"]["acceleration"].get<double>(), 2.0, 1e-5);
+  EXPECT_GE(j["phases"].size(), 1000u);
+  // the table gives the count of phases, not a thousand lines
+  auto t = run_command(plan("--profile topp --q0 0 --via 0.75 --qf 1.5 --times 0,1,2 --vmax 1 --amax 2"));
+  EXPECT_NE(t.out.find("phases 'topp' (--json lists them)"), std::string::npos) << t.out;
+  auto bad = run_command(plan("--profile topp --q0 0 --via 0.75 --qf 1.5 --times 0,1,2 --vmax 1"));
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_EQ(bad.err, "trajsim plan: --vmax and --amax: required for topp\n");
+}
+
 TEST(PlanCommandTest, SCurveBetweenArbitraryStates) {
   // from v0 = vmax = 1 (amax = jmax = 1) to rest 3 ahead: a 2 s cruise and the 2 s stop
   // (jerk -1, +1 for 1 s each, 1 m), T = 4 s (scurve_general_test CruisingStartStops)
@@ -194,7 +216,7 @@ TEST(PlanCommandTest, BadInputIsExitTwoWithOneLineNamingTheField) {
       {"--profile trapezoidal --q0 0 --qf 1.5 --vmax 1 --amax 2 --duration 1",
        "trajsim plan: duration = 1: shorter than the minimum 2 s for this move under vmax and amax\n"},
       {"--profile wobble --q0 0 --qf 1",
-       "trajsim plan: --profile = 'wobble': unknown (cubic quintic septic trapezoidal scurve cubic_spline lspb bspline5)\n"},
+       "trajsim plan: --profile = 'wobble': unknown (cubic quintic septic trapezoidal scurve cubic_spline lspb bspline5 topp)\n"},
       {"--profile trapezoidal --q0 0 --qf 1,2,3 --vmax 1 --amax 1",
        "trajsim plan: --qf: 3 values for 1 axes (give one, or one per axis)\n"},
       {"--profile trapezoidal --q0 0 --qf abc --vmax 1 --amax 1",

@@ -88,7 +88,7 @@ TEST(ToppClosedForm, TrapezoidOnTheGridIsExact) {
 // are constant), so it is never faster than the optimum. Over random limits, lengths and
 // grids, in several joints (the tightest joint sets each bound) — what the grid does with the
 // kink is exactly what the bound describes, to rounding (1e-12).
-TEST(ToppClosedForm, OffTheGridTheErrorIsWithinTheSecondOrderBound) {
+TEST(ToppClosedFormProperty, OffTheGridTheErrorIsWithinTheSecondOrderBound) {
   std::mt19937_64 rng(testing::test_seed());
   std::uniform_real_distribution<double> U(0, 1);
   const int cases = std::max(1, testing::test_cases() / 10);
@@ -144,7 +144,7 @@ TEST(ToppClosedForm, OffTheGridTheErrorIsWithinTheSecondOrderBound) {
 // 5..12, and at least 20 such paths. (A
 // path on which the joint nearly stops has an error 10-50x larger: to cross the slow part
 // quickly x = sd^2 must be large where the constraints change fastest.)
-TEST(ToppOneJoint, EqualsTheTrapezoidOfTheJointOnMonotonePaths) {
+TEST(ToppOneJointProperty, EqualsTheTrapezoidOfTheJointOnMonotonePaths) {
   std::mt19937_64 rng(testing::test_seed() + 1);
   std::uniform_real_distribution<double> U(0, 1);
   const int cases = std::max(1, testing::test_cases() / 100);
@@ -270,8 +270,19 @@ TEST(ToppProperty, RescaledAndReversedPathsTakeTheSameTime) {
     ASSERT_TRUE(d) << d.error().message;
     EXPECT_NEAR(d->trajectory.duration(), c->trajectory.duration(), 1e-4 * T) << "case " << n << " (reversed)";
 
-    // at the grid points: on the path, within the limits
+    // the segments: finite and contiguous from 0 to the duration
     const auto& p = *a;
+    for (const Profile& axis : p.trajectory.axes()) {
+      double end = 0;
+      for (const Segment& seg : axis.segments()) {
+        ASSERT_TRUE(std::isfinite(seg.start) && std::isfinite(seg.duration)) << "case " << n;
+        ASSERT_NEAR(seg.start, end, 1e-12 * T) << "case " << n;
+        ASSERT_GT(seg.duration, 0) << "case " << n;
+        end = seg.start + seg.duration;
+      }
+      ASSERT_NEAR(end, T, 1e-12 * T) << "case " << n;
+    }
+    // at the grid points: on the path, within the limits
     for (std::size_t i = 0; i < N; ++i) {
       const auto ref = path.at(p.s[i]);
       const auto st = p.trajectory.at(p.t[i]);

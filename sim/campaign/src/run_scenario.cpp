@@ -24,6 +24,7 @@
 #include "trajsim/physics/modal.hpp"
 #include "trajsim/metrics/vibration.hpp"
 #include "trajsim/metrics/path_deviation.hpp"
+#include "trajsim/physics/path_dynamics.hpp"
 #include "trajsim/physics/runner.hpp"
 
 namespace trajsim::sim {
@@ -387,6 +388,27 @@ Result<planners::JointTrajectory> shaped(const Scenario& s, planners::JointTraje
 
 }  // namespace
 
+Result<planners::JointTrajectory> plan_topp_path(const Scenario& s, const Robot& robot, const planners::ViaPoints& via,
+                                                 const std::vector<planners::Limits>& limits) {
+  auto path = planners::plan_cubic_spline(via);
+  if (!path) return Error{where(s, "profile") + ": profile (topp: the cubic spline's path): " + path.error().message};
+  auto loaded = robot.with_payload(s.payload.mass);
+  if (!loaded) return Error{where(s, "payload") + ": payload: " + loaded.error().message};
+  RobotPathDynamics dynamics(*loaded);
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  planners::ToppLimits lim;
+  const auto effort = loaded->effort_limits();
+  for (std::size_t j = 0; j < limits.size(); ++j) {
+    lim.vmax.push_back(limits[j].vmax.value_or(kInf));
+    lim.amax.push_back(limits[j].amax.value_or(kInf));
+    lim.torque.push_back(effort[static_cast<Eigen::Index>(j)] * s.profile.torque_fraction);
+  }
+  auto plan = planners::plan_topp(*path, lim,
+                                  {planners::kDefaultToppGrid, planners::ToppDiscretization::interpolation, &dynamics});
+  if (!plan) return Error{where(s, "profile") + ": profile (topp): " + plan.error().message};
+  return std::move(plan->trajectory);
+}
+
 Result<PathPlan> plan_path(const Scenario& s, const Robot& robot, const std::string& profile,
                            const ClosedLoopSummary* modes) {
   auto name = parse_profile_name(profile);
@@ -426,6 +448,12 @@ Result<PathPlan> plan_path(const Scenario& s, const Robot& robot, const std::str
       // the via states (q, v, a) of the bspline5 optimum, the time-optimal S-curve between them
       auto t = planners::plan_scurve_via(planners::via_states(optimum->trajectory, optimum->times), limits, &via_times);
       if (!t) return Error{where(s, "profile") + ": profile (scurve through the via points): " + t.error().message};
+      traj = std::move(t).value();
+      break;
+    }
+    case planners::PathFamily::topp: {
+      auto t = plan_topp_path(s, robot, via, limits);
+      if (!t) return t.error();
       traj = std::move(t).value();
       break;
     }

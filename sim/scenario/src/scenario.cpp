@@ -76,9 +76,9 @@ Err read_shaper(const YamlReader& r, const YAML::Node& n, const std::string& pat
 }
 
 Err read_profile(const YamlReader& r, const YAML::Node& n, ProfileSpec& p) {
-  if (auto e = r.known_keys(
-          n, "profile",
-          {"type", "duration", "vmax", "amax", "jmax", "weight_time", "weight_jerk", "jerk_objective", "shaper"})) {
+  if (auto e = r.known_keys(n, "profile",
+                            {"type", "duration", "vmax", "amax", "jmax", "weight_time", "weight_jerk", "jerk_objective",
+                             "torque_fraction", "shaper"})) {
     return e;
   }
   if (present(n["shaper"])) {
@@ -123,6 +123,13 @@ Err read_profile(const YamlReader& r, const YAML::Node& n, ProfileSpec& p) {
     if (p.jerk_objective != "integral" && p.jerk_objective != "max") {
       return r.error(n["jerk_objective"], "profile.jerk_objective",
                      "'" + p.jerk_objective + "' is not an objective (integral, max)");
+    }
+  }
+  if (present(n["torque_fraction"])) {
+    if (auto e = r.positive(n["torque_fraction"], "profile.torque_fraction", p.torque_fraction)) return e;
+    if (p.torque_fraction > 1) {
+      return r.error(n["torque_fraction"], "profile.torque_fraction",
+                     format_number(p.torque_fraction) + " is above 1 (a fraction of the effort limits)");
     }
   }
   const std::pair<const char*, std::vector<double>*> limits[] = {

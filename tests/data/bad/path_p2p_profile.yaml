@@ -1,4 +1,4 @@
-# expect: profile.type: 'trapezoidal' is not a via-point profile (a path scenario takes cubic_spline, lspb, bspline5, scurve)
+# expect: profile.type: 'trapezoidal' is not a via-point profile (a path scenario takes cubic_spline, lspb, bspline5, scurve, topp)
 robot: ../../../models/ur5/ur5.urdf
 path:
   orientation: [2.221441469, 2.221441469, 0.0]

@@ -30,7 +30,7 @@ TEST(CompareTest, DefaultProfilesAreEveryFamilyOfTheScenariosKind) {
   EXPECT_EQ(default_profiles(), p2p);
   EXPECT_EQ(default_profiles(load_scenario(source_dir() + "/scenarios/scara_p2p.yaml").value()), p2p);
   EXPECT_EQ(default_profiles(load_scenario(source_dir() + "/scenarios/omega_ur5.yaml").value()),
-            (std::vector<std::string>{"cubic_spline", "lspb", "bspline5", "scurve"}));
+            (std::vector<std::string>{"cubic_spline", "lspb", "bspline5", "scurve", "topp"}));
 }
 
 TEST(CompareTest, RunsEachProfileAndWritesTheTables) {

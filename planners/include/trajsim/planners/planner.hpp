@@ -24,17 +24,18 @@ inline constexpr Family kFamilies[] = {Family::cubic, Family::quintic, Family::s
 /// Via-point (path) profile families: through interior points (planners/via_points.hpp, bspline5.hpp).
 /// `scurve` names both a point-to-point and a via-point family: which one a name means is the
 /// caller's context (a path scenario, or `plan --via`).
-enum class PathFamily { cubic_spline, lspb, bspline5, scurve };
+enum class PathFamily { cubic_spline, lspb, bspline5, scurve, topp };
 
 /// Every via-point family, in the order tables and messages list them.
 inline constexpr PathFamily kPathFamilies[] = {PathFamily::cubic_spline, PathFamily::lspb, PathFamily::bspline5,
-                                               PathFamily::scurve};
+                                               PathFamily::scurve, PathFamily::topp};
 
 /// "cubic", "quintic", "septic", "trapezoidal", "scurve".
 const char* name(Family f);
 std::optional<Family> family_from_name(std::string_view name);
 
-/// "cubic_spline", "lspb", "bspline5", "scurve" (jerk-limited segments through the via points).
+/// "cubic_spline", "lspb", "bspline5", "scurve" (jerk-limited segments through the via points),
+/// "topp" (the cubic spline's path, time-optimal along it: plan_topp).
 const char* name(PathFamily f);
 std::optional<PathFamily> path_family_from_name(std::string_view name);
 

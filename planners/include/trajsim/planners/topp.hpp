@@ -47,8 +47,12 @@ struct ToppLimits {
 /// The most grid intervals a plan takes (memory grows linearly: a few hundred bytes each).
 inline constexpr std::size_t kMaxToppGrid = 1000000;
 
+/// The grid a plan takes unless told otherwise (scenarios' topp profile, `trajsim plan`): the
+/// duration is then within ~0.1 % of a fine grid's on the Omega path (docs/ARCHITECTURE.md, topp).
+inline constexpr std::size_t kDefaultToppGrid = 1000;
+
 struct ToppOptions {
-  std::size_t grid = 1000;  //!< N intervals of equal length over the path, 2..kMaxToppGrid
+  std::size_t grid = kDefaultToppGrid;  //!< N intervals of equal length over the path, 2..kMaxToppGrid
   ToppDiscretization discretization = ToppDiscretization::interpolation;
   PathDynamics* dynamics = nullptr;  //!< required when limits.torque is set
 };

@@ -10,6 +10,7 @@
 #include "trajsim/planners/bspline5_optimizer.hpp"
 #include "trajsim/planners/joint_trajectory.hpp"
 #include "trajsim/planners/shaper.hpp"
+#include "trajsim/planners/via_points.hpp"
 #include "trajsim/model/robot.hpp"
 #include "trajsim/scenario/scenario.hpp"
 #include "trajsim/records/summary.hpp"
@@ -37,6 +38,14 @@ struct PathPlan {
 /// interval (the only one at the ends). With 1/2, neighbouring blends use at most
 /// 3/4 of an end interval and 1/2 of an interior one: they never overlap.
 inline constexpr double kLspbBlendFraction = 0.5;
+
+/// The topp profile of a path scenario: the cubic spline through the via points at `via`'s
+/// times (the cubic_spline profile's path), time-optimal along it within the limits' vmax and
+/// amax and profile.torque_fraction of the robot's effort limits with the plant's payload
+/// (RobotPathDynamics: rigid-body torques, no viscous friction), on kDefaultToppGrid
+/// intervals, interpolation scheme. Errors name the key.
+Result<planners::JointTrajectory> plan_topp_path(const Scenario& s, const Robot& robot, const planners::ViaPoints& via,
+                                                 const std::vector<planners::Limits>& limits);
 
 /// Plans a path scenario's joint via points with `profile` (path_profiles()).
 /// Timing policy: bspline5 takes its intervals from the time/jerk optimizer

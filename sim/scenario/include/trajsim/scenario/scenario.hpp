@@ -65,6 +65,9 @@ struct ProfileSpec {
   /// or "max" (at that optimum's execution time, the intervals of least maximum jerk:
   /// planners::optimize_bspline5_max_jerk); every via-point family uses the times it gives.
   std::string jerk_objective = "integral";
+  /// Path scenarios, `profile.torque_fraction`: the topp profile plans within this fraction of
+  /// every joint's effort limit (0 < f <= 1; e.g. 0.9 leaves 10 % to the feedback).
+  double torque_fraction = 1.0;
   /// `shaper:` (a mapping, or a list of them for several modes: their shapers convolved).
   std::vector<ShaperSpec> shaper;
 };
