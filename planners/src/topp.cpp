@@ -186,7 +186,21 @@ std::optional<Error> check_inputs(const JointTrajectory& path, const ToppLimits&
   return std::nullopt;
 }
 
+// the time from s0 to s within an interval of constant u starting at sd0^2 = x0 (stable for
+// both signs of u; 0 at s0)
+double time_within(double s0, double x0, double u, double s) {
+  if (s <= s0) return 0.0;
+  return 2 * (s - s0) / (std::sqrt(x0) + std::sqrt(std::max(0.0, x0 + 2 * u * (s - s0))));
+}
+
 }  // namespace
+
+double ToppPlan::time_at(double at) const {
+  if (!(at > s.front())) return 0.0;
+  if (at >= s.back()) return t.back();
+  const std::size_t i = static_cast<std::size_t>(std::upper_bound(s.begin(), s.end(), at) - s.begin()) - 1;
+  return t[i] + time_within(s[i], x[i], u[i], at);
+}
 
 Result<ToppPlan> plan_topp(const JointTrajectory& path, const ToppLimits& limits, const ToppOptions& options) {
   if (auto e = check_inputs(path, limits, options)) return *e;
@@ -303,13 +317,8 @@ Result<ToppPlan> plan_topp(const JointTrajectory& path, const ToppLimits& limits
     std::size_t k = 0;
     for (std::size_t i = 0; i < N; ++i) {
       const double s0 = plan.s[i], s1 = plan.s[i + 1], x0 = plan.x[i], u = plan.u[i];
-      const double sd0 = std::sqrt(x0);
-      // time from s0 to s within the interval (constant u), stable in both signs of u
-      const auto tau = [&](double s) {
-        if (s <= s0) return 0.0;
-        if (s >= s1) return plan.t[i + 1] - plan.t[i];
-        return 2 * (s - s0) / (sd0 + std::sqrt(std::max(0.0, x0 + 2 * u * (s - s0))));
-      };
+      // time from s0 to s within the interval (its end exactly as the forward pass had it)
+      const auto tau = [&](double s) { return s >= s1 ? plan.t[i + 1] - plan.t[i] : time_within(s0, x0, u, s); };
       while (k + 1 < segs.size() && segs[k + 1].start <= s0) ++k;
       for (std::size_t m = k; m < segs.size(); ++m) {
         const Segment& seg = segs[m];

@@ -389,7 +389,8 @@ Result<planners::JointTrajectory> shaped(const Scenario& s, planners::JointTraje
 }  // namespace
 
 Result<planners::JointTrajectory> plan_topp_path(const Scenario& s, const Robot& robot, const planners::ViaPoints& via,
-                                                 const std::vector<planners::Limits>& limits) {
+                                                 const std::vector<planners::Limits>& limits,
+                                                 std::vector<double>* times) {
   auto path = planners::plan_cubic_spline(via);
   if (!path) return Error{where(s, "profile") + ": profile (topp: the cubic spline's path): " + path.error().message};
   auto loaded = robot.with_payload(s.payload.mass);
@@ -406,6 +407,10 @@ Result<planners::JointTrajectory> plan_topp_path(const Scenario& s, const Robot&
   auto plan = planners::plan_topp(*path, lim,
                                   {planners::kDefaultToppGrid, planners::ToppDiscretization::interpolation, &dynamics});
   if (!plan) return Error{where(s, "profile") + ": profile (topp): " + plan.error().message};
+  if (times != nullptr) {
+    times->clear();
+    for (double t : via.times) times->push_back(plan->time_at(t));
+  }
   return std::move(plan->trajectory);
 }
 
@@ -452,7 +457,7 @@ Result<PathPlan> plan_path(const Scenario& s, const Robot& robot, const std::str
       break;
     }
     case planners::PathFamily::topp: {
-      auto t = plan_topp_path(s, robot, via, limits);
+      auto t = plan_topp_path(s, robot, via, limits, &via_times);
       if (!t) return t.error();
       traj = std::move(t).value();
       break;

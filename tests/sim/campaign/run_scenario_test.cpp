@@ -14,7 +14,11 @@
 #include "trajsim/planners/bspline5.hpp"
 #include "trajsim/records/h5_recorder.hpp"
 #include "trajsim/scenario/sweep_plan.hpp"
+#include "trajsim/physics/path_dynamics.hpp"
 #include "trajsim/physics/runner.hpp"
+#include "trajsim/planners/bspline5_optimizer.hpp"
+#include "trajsim/planners/topp.hpp"
+#include "trajsim/planners/via_points.hpp"
 
 namespace trajsim::sim {
 namespace {
@@ -429,6 +433,61 @@ TEST(RunScenarioTest, OmegaProfilesShareTheOptimumsTimes) {
 
 namespace trajsim::sim {
 namespace {
+
+// topp on the Omega path against TOPP-RA's own C++ library (tests/data/toppra/README.md: the
+// same path, model, payload and limits; both discretizations, three grids, the scenario's
+// limits and the torque-bound ones). Measured: equal to 5e-12 relative in every row (the
+// harness printed 12 digits). Asserted: 1e-9 (the issue asks 0.5 %). And plan_path's topp is the
+// interpolation row of the default grid, passes the via points at the times it reports, keeps
+// within vmax and amax but between grid points (measured: 4.1e-5 above vmax, 7.1e-4 above amax;
+// asserted 1e-4 and 1e-3) and is faster than bspline5 at the same limits.
+TEST(RunScenarioTest, ToppAgreesWithToppraOnTheOmegaPath) {
+  const Scenario s = load_scenario(source_dir() + "/scenarios/omega_ur5.yaml").value();
+  const Robot robot = Robot::load(s.robot).value();
+  const auto limits = scenario_limits(s, robot);
+  const auto opt =
+      planners::optimize_bspline5(s.cartesian->joints, limits, {s.profile.weight_time, s.profile.weight_jerk}).value();
+  const auto path = planners::plan_cubic_spline({opt.times, s.cartesian->joints}).value();
+  const Robot loaded = robot.with_payload(s.payload.mass).value();
+  RobotPathDynamics dyn(loaded);
+  const auto effort = loaded.effort_limits();
+  std::ifstream csv(source_dir() + "/tests/data/toppra/omega_ur5_durations.csv");
+  std::string line;
+  std::getline(csv, line);
+  int rows = 0;
+  double interpolation_1000 = 0;
+  while (std::getline(csv, line)) {
+    std::istringstream ss(line);
+    std::string vmax, amax, scheme, grid, duration;
+    std::getline(ss, vmax, ',');
+    std::getline(ss, amax, ',');
+    std::getline(ss, scheme, ',');
+    std::getline(ss, grid, ',');
+    std::getline(ss, duration, ',');
+    const std::size_t n = limits.size();
+    const planners::ToppLimits lim{std::vector<double>(n, std::stod(vmax)),
+                                   std::vector<double>(n, std::stod(amax)),
+                                   {effort.begin(), effort.end()}};
+    const auto disc = scheme == "collocation" ? planners::ToppDiscretization::collocation
+                                              : planners::ToppDiscretization::interpolation;
+    auto plan = planners::plan_topp(path, lim, {std::stoul(grid), disc, &dyn});
+    ASSERT_TRUE(plan) << line << ": " << plan.error().message;
+    const double T = std::stod(duration);
+    EXPECT_NEAR(plan->trajectory.duration(), T, 1e-9 * T) << line;
+    if (vmax == "1" && scheme == "interpolation" && grid == "1000") interpolation_1000 = T;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 12);
+  const PathPlan t = plan_path(s, robot, "topp").value();
+  EXPECT_NEAR(t.trajectory.duration(), interpolation_1000, 1e-9 * interpolation_1000);
+  ASSERT_EQ(t.report.times.size(), opt.times.size());
+  for (double miss : via_point_misses(s, t.trajectory, t.report.times)) EXPECT_LT(miss, 1e-9);
+  for (size_t i = 0; i < limits.size(); ++i) {
+    EXPECT_LE(t.report.peak_velocity[i], *limits[i].vmax * (1 + 1e-4)) << "joint " << i;
+    EXPECT_LE(t.report.peak_acceleration[i], *limits[i].amax * (1 + 1e-3)) << "joint " << i;
+  }
+  EXPECT_LT(t.trajectory.duration(), plan_path(s, robot, "bspline5")->trajectory.duration());
+}
 
 TEST(RunScenarioTest, TheMaxJerkObjectiveKeepsTheTimeAndLowersTheJerkBound) {
   // profile.jerk_objective: max re-times the via points at the integral optimum's execution

@@ -69,6 +69,9 @@ struct ToppPlan {
   std::vector<double> t;      //!< time at each grid point [s]; t_N = trajectory.duration()
   std::vector<double> lower;  //!< the controllable sets K_i = [lower_i, upper_i] of x at each grid point
   std::vector<double> upper;
+
+  /// The time [s] at which the motion passes the path point s (clamped to [0, s_N]).
+  double time_at(double s) const;
 };
 
 /// The time-optimal parameterization of `path` (a joint trajectory whose time is the path

@@ -43,9 +43,11 @@ inline constexpr double kLspbBlendFraction = 0.5;
 /// times (the cubic_spline profile's path), time-optimal along it within the limits' vmax and
 /// amax and profile.torque_fraction of the robot's effort limits with the plant's payload
 /// (RobotPathDynamics: rigid-body torques, no viscous friction), on kDefaultToppGrid
-/// intervals, interpolation scheme. Errors name the key.
+/// intervals, interpolation scheme. With `times` set, it receives the time at which the result
+/// passes each via point [s]. Errors name the key.
 Result<planners::JointTrajectory> plan_topp_path(const Scenario& s, const Robot& robot, const planners::ViaPoints& via,
-                                                 const std::vector<planners::Limits>& limits);
+                                                 const std::vector<planners::Limits>& limits,
+                                                 std::vector<double>* times = nullptr);
 
 /// Plans a path scenario's joint via points with `profile` (path_profiles()).
 /// Timing policy: bspline5 takes its intervals from the time/jerk optimizer
