@@ -17,7 +17,8 @@ int main(int argc, char** argv) {
   auto s = sim::load_scenario(scen).value();
   auto robot = sim::Robot::load(s.robot).value();
   auto limits = sim::scenario_limits(s, robot);
-  auto opt = planners::optimize_bspline5(s.cartesian->joints, limits, {s.profile.weight_time, s.profile.weight_jerk}).value();
+  auto opt =
+      planners::optimize_bspline5(s.cartesian->joints, limits, {s.profile.weight_time, s.profile.weight_jerk}).value();
   planners::ViaPoints via{opt.times, s.cartesian->joints};
   auto path = planners::plan_cubic_spline(via).value();
   auto loaded = robot.with_payload(s.payload.mass).value();
@@ -58,7 +59,8 @@ int main(int argc, char** argv) {
         std::fprintf(o, "\n");
       }
       std::fclose(o);
-      auto disc = std::string(scheme) == "collocation" ? planners::ToppDiscretization::collocation : planners::ToppDiscretization::interpolation;
+      auto disc = std::string(scheme) == "collocation" ? planners::ToppDiscretization::collocation
+                                                       : planners::ToppDiscretization::interpolation;
       auto plan = planners::plan_topp(path, lim, {N, disc, &dyn});
       std::printf("%s %s %zu trajsim %.12f\n", f.c_str(), scheme, N, plan ? plan->trajectory.duration() : -1.0);
     }

@@ -141,8 +141,7 @@ Input parse(const std::string& path) {
   if (in.segs.empty()) die("missing 'segments'");
   for (size_t k = 0; k < in.segs.size(); ++k) {
     if (!(in.segs[k].s1 > in.segs[k].s0)) die("segment with s_end <= s_start");
-    if (k > 0 && std::fabs(in.segs[k].s0 - in.segs[k - 1].s1) > 1e-12)
-      die("segments are not contiguous");
+    if (k > 0 && std::fabs(in.segs[k].s0 - in.segs[k - 1].s1) > 1e-12) die("segments are not contiguous");
   }
   return in;
 }
@@ -165,13 +164,12 @@ void evalRef(const Input& in, double s, int order, std::vector<double>& out) {
 // Joint torque constraint with inverse dynamics from MuJoCo.
 class MujocoTorque : public toppra::constraint::JointTorque {
  public:
-  MujocoTorque(const mjModel* m, mjData* d, const std::vector<int>& dof,
-               const std::vector<int>& qpos, const toppra::Vector& lo,
-               const toppra::Vector& hi)
+  MujocoTorque(const mjModel* m, mjData* d, const std::vector<int>& dof, const std::vector<int>& qpos,
+               const toppra::Vector& lo, const toppra::Vector& hi)
       : JointTorque(lo, hi, toppra::Vector()), m_(m), d_(d), dof_(dof), qpos_(qpos) {}
 
-  void computeInverseDynamics(const toppra::Vector& q, const toppra::Vector& v,
-                              const toppra::Vector& a, toppra::Vector& tau) override {
+  void computeInverseDynamics(const toppra::Vector& q, const toppra::Vector& v, const toppra::Vector& a,
+                              toppra::Vector& tau) override {
     mju_copy(d_->qpos, m_->qpos0, m_->nq);
     mju_zero(d_->qvel, m_->nv);
     mju_zero(d_->qacc, m_->nv);
@@ -214,8 +212,7 @@ int main(int argc, char** argv) {
   const std::string& mp = in.model;
   if (mp.size() > 4 && mp.substr(mp.size() - 4) == ".xml")
     m = mj_loadXML(mp.c_str(), nullptr, err, sizeof(err));  // convenience only
-  else
-    m = mj_loadModel(mp.c_str(), nullptr);
+  else m = mj_loadModel(mp.c_str(), nullptr);
   if (!m) die("cannot load model " + mp + " " + err);
   m->opt.disableflags |= mjDSBL_PASSIVE | mjDSBL_CONTACT | mjDSBL_CONSTRAINT;
   mjData* d = mj_makeData(m);
@@ -227,8 +224,8 @@ int main(int argc, char** argv) {
     if (type != mjJNT_HINGE && type != mjJNT_SLIDE)
       std::fprintf(stderr, "topp_ref: warning: dof %d is not a hinge/slide joint\n", in.dof[i]);
     else if (m->jnt_qposadr[jnt] != in.qpos[i])
-      std::fprintf(stderr, "topp_ref: warning: dof %d belongs to joint with qposadr %d != %d\n",
-                   in.dof[i], m->jnt_qposadr[jnt], in.qpos[i]);
+      std::fprintf(stderr, "topp_ref: warning: dof %d belongs to joint with qposadr %d != %d\n", in.dof[i],
+                   m->jnt_qposadr[jnt], in.qpos[i]);
   }
 
   // ---- path. toppra's PiecewisePolyPath stores coefficients HIGHEST power
@@ -254,8 +251,7 @@ int main(int argc, char** argv) {
       for (int o = 0; o < 3; ++o) {
         toppra::Vector v = path->eval_single(s, o);
         evalRef(in, s, o, ref);
-        for (int i = 0; i < J; ++i)
-          maxerr = std::max(maxerr, std::fabs(v[i] - ref[i]) / (1 + std::fabs(ref[i])));
+        for (int i = 0; i < J; ++i) maxerr = std::max(maxerr, std::fabs(v[i] - ref[i]) / (1 + std::fabs(ref[i])));
       }
     }
     if (maxerr > 1e-9) die("path self-check failed (coefficient order?) err=" + std::to_string(maxerr));
@@ -263,7 +259,11 @@ int main(int argc, char** argv) {
 
   // ---- constraints
   toppra::Vector vhi(J), ahi(J), thi(J);
-  for (int i = 0; i < J; ++i) { vhi[i] = in.vmax[i]; ahi[i] = in.amax[i]; thi[i] = in.torque[i]; }
+  for (int i = 0; i < J; ++i) {
+    vhi[i] = in.vmax[i];
+    ahi[i] = in.amax[i];
+    thi[i] = in.torque[i];
+  }
   auto cvel = std::make_shared<toppra::constraint::LinearJointVelocity>(-vhi, vhi);
   auto cacc = std::make_shared<toppra::constraint::LinearJointAcceleration>(-ahi, ahi);
   auto ctrq = std::make_shared<MujocoTorque>(m, d, in.dof, in.qpos, -thi, thi);
@@ -280,8 +280,7 @@ int main(int argc, char** argv) {
   algo.setInitialXBounds(xb);
   toppra::ReturnCode rc = algo.computePathParametrization(0, 0);
   if (rc != toppra::ReturnCode::OK) {
-    std::fprintf(stderr, "topp_ref: toppra failed, return code %d\n%s\n", int(rc),
-                 algo.getErrorMessage().c_str());
+    std::fprintf(stderr, "topp_ref: toppra failed, return code %d\n%s\n", int(rc), algo.getErrorMessage().c_str());
     std::printf("duration inf\nstatus fail %d\n", int(rc));
     return 3;
   }
@@ -295,8 +294,7 @@ int main(int argc, char** argv) {
   }
 
   double T = 0;
-  for (int i = 0; i + 1 < x.size(); ++i)
-    T += 2 * (gp[i + 1] - gp[i]) / (std::sqrt(x[i]) + std::sqrt(x[i + 1]));
+  for (int i = 0; i + 1 < x.size(); ++i) T += 2 * (gp[i + 1] - gp[i]) / (std::sqrt(x[i]) + std::sqrt(x[i + 1]));
 
   double Ttoppra = NAN;
   try {
@@ -319,8 +317,14 @@ int main(int argc, char** argv) {
       double u = (x[i + 1] - x[i]) / (2 * (gp[i + 1] - gp[i]));
       for (int e = 0; e < 2; ++e) {
         double s = gp[i + e], xx = x[i + e], sd = std::sqrt(xx);
-        evalRef(in, s, 0, q); evalRef(in, s, 1, dq); evalRef(in, s, 2, ddq);
-        for (int j = 0; j < J; ++j) { Q[j] = q[j]; V[j] = dq[j] * sd; A[j] = dq[j] * u + ddq[j] * xx; }
+        evalRef(in, s, 0, q);
+        evalRef(in, s, 1, dq);
+        evalRef(in, s, 2, ddq);
+        for (int j = 0; j < J; ++j) {
+          Q[j] = q[j];
+          V[j] = dq[j] * sd;
+          A[j] = dq[j] * u + ddq[j] * xx;
+        }
         ctrq->computeInverseDynamics(Q, V, A, tau);
         for (int j = 0; j < J; ++j) {
           r[e][0] = std::max(r[e][0], std::fabs(V[j]) / in.vmax[j]);
@@ -329,10 +333,10 @@ int main(int argc, char** argv) {
         }
       }
     }
-    std::fprintf(stderr, "check: max |.|/limit at (s_i,x_i,u_i):     vel %.9f acc %.9f torque %.9f\n",
-                 r[0][0], r[0][1], r[0][2]);
-    std::fprintf(stderr, "check: max |.|/limit at (s_i+1,x_i+1,u_i): vel %.9f acc %.9f torque %.9f\n",
-                 r[1][0], r[1][1], r[1][2]);
+    std::fprintf(stderr, "check: max |.|/limit at (s_i,x_i,u_i):     vel %.9f acc %.9f torque %.9f\n", r[0][0], r[0][1],
+                 r[0][2]);
+    std::fprintf(stderr, "check: max |.|/limit at (s_i+1,x_i+1,u_i): vel %.9f acc %.9f torque %.9f\n", r[1][0], r[1][1],
+                 r[1][2]);
   }
 
   std::printf("duration %.12g\n", T);
