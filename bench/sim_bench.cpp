@@ -17,7 +17,12 @@
 
 #include "trajsim/records/h5_recorder.hpp"
 #include "trajsim/metrics/metrics.hpp"
+#include "trajsim/physics/path_dynamics.hpp"
 #include "trajsim/physics/runner.hpp"
+#include "trajsim/planners/bspline5_optimizer.hpp"
+#include "trajsim/planners/topp.hpp"
+#include "trajsim/planners/via_points.hpp"
+#include "trajsim/scenario/scenario.hpp"
 
 namespace {
 
@@ -134,5 +139,34 @@ void runner_recorded(benchmark::State& state) {
 BENCHMARK(runner_recorded)->Arg(0)->Arg(1)->ArgName("robot")->Unit(benchmark::kMillisecond);
 
 }  // namespace
+
+// topp on the Omega path of scenarios/omega_ur5.yaml (its topp profile: the cubic spline
+// through the via points at the bspline5 optimum's times, the UR5 with the 0.5 kg payload,
+// vmax 1, amax 4 and the effort limits), Arg = grid intervals. One iteration = one plan_topp:
+// the path and the torque coefficients at every grid point (three mj_inverse each), both
+// passes and the composed trajectory. torque:0 leaves the torque limits out (no dynamics): the
+// difference is the inverse dynamics' share.
+void topp_omega(benchmark::State& state) {
+  const auto s = sim::load_scenario(model_path("scenarios/omega_ur5.yaml")).value();
+  const auto robot = sim::Robot::load(s.robot).value();
+  const auto loaded = robot.with_payload(s.payload.mass).value();
+  std::vector<planners::Limits> limits(6, planners::Limits{1.0, 4.0, 30.0});
+  const auto opt = planners::optimize_bspline5(s.cartesian->joints, limits, {1.0, 1e-3}).value();
+  const auto path = planners::plan_cubic_spline({opt.times, s.cartesian->joints}).value();
+  sim::RobotPathDynamics dyn(loaded);
+  const auto e = loaded.effort_limits();
+  planners::ToppLimits lim{std::vector<double>(6, 1.0), std::vector<double>(6, 4.0), {}};
+  if (state.range(1)) lim.torque.assign(e.begin(), e.end());
+  const planners::ToppOptions options{static_cast<std::size_t>(state.range(0)),
+                                      planners::ToppDiscretization::interpolation, &dyn};
+  for (auto _ : state) {
+    auto plan = planners::plan_topp(path, lim, options);
+    benchmark::DoNotOptimize(plan);
+  }
+}
+BENCHMARK(topp_omega)
+    ->ArgsProduct({{250, 500, 1000, 2000, 4000}, {0, 1}})
+    ->ArgNames({"grid", "torque"})
+    ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
