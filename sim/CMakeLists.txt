@@ -5,7 +5,7 @@
 #   metrics   metrics over the sample stream, path deviation, jerk,   -> planners' error type
 #             the hold window's ring-down fit
 #   model     robot, URDF import, body kinematics, compliance         -> scenario, io
-#   physics   controllers, runner, closed-loop modes                  -> model, metrics
+#   physics   controllers, runner, closed-loop modes, path dynamics   -> model, metrics
 #   records   run.h5, summary.json, comparison data, results tables  -> metrics, io
 #   campaign  run_scenario, compare, pareto, sweeps, residual curves  -> everything above
 #   render    renderer, video, plots, report, advantage maps          -> model, records, io
