@@ -71,7 +71,11 @@ TEST(CompareCommandTest, OmegaCompareWritesTheTablesAndThePareto) {
                       "path_rms_deviation,reference_max_deviation"),
             std::string::npos)
       << csv;
-  EXPECT_NE(read(out + "/comparison.md").find("## Along the path"), std::string::npos);
+  const std::string md = read(out + "/comparison.md");
+  EXPECT_NE(md.find("## Along the path"), std::string::npos);
+  // every profile against the time-optimal bound: topp's own row is 1x
+  EXPECT_NE(md.find("## Against the time-optimal bound"), std::string::npos);
+  EXPECT_NE(md.find("| topp | 1x | 1x |"), std::string::npos) << md;
   // pareto.csv: a header and one row per weight; the W_J = 0.001 optimum is the scenario's own
   const std::string pareto = read(out + "/pareto.csv");
   EXPECT_EQ(std::count(pareto.begin(), pareto.end(), '\n'), 3) << pareto;

@@ -248,6 +248,22 @@ std::string comparison_markdown(const Comparison& c) {
           "Path deviation: distance from the tool to the intended curve over the move, simulated; the reference's\n"
           "is the planner's own share (between via points a spline does not follow the glyph).\n";
   }
+  if (const ComparisonRow* bound = time_optimal_row(c)) {
+    const auto& columns = result_tables::bound;
+    os << "\n## Against the time-optimal bound\n\n"
+       << kTimeOptimalProfile
+       << " is the fastest motion along the cubic spline's path within the limits (vmax, amax and the torque\n"
+          "limits; bang-bang acceleration, no jerk limit): each profile's move and cycle as multiples of its, and\n"
+          "what the time buys.\n\n"
+       << "| profile | move / " << kTimeOptimalProfile << " | cycle / " << kTimeOptimalProfile << " |"
+       << markdown_header(columns) << "\n"
+       << "|---|---:|---:|" << markdown_rule(columns) << "\n";
+    for (const auto& r : c.rows) {
+      if (!r.summary.ok) continue;
+      os << "| " << r.summary.profile << " | " << ratio_cell(r.move_time, bound->move_time) << " | "
+         << ratio_cell(r.cycle_time, bound->cycle_time) << " |" << markdown_fields(columns, r.summary) << "\n";
+    }
+  }
   for (const auto& r : c.rows) {
     if (!r.summary.ok) os << "\n" << r.summary.profile << " failed: " << r.summary.error.value_or("") << "\n";
   }

@@ -159,7 +159,20 @@ const std::vector<const char*> sweep_markdown = {"move_time",   "settling_time",
 const std::vector<const char*> report_html = {"move_time",         "settling_time",  "cycle_time",  "tool_rms",
                                               "tool_max",          "overshoot",      "residual_pp", "frequency",
                                               "peak_fraction_max", "saturated_time", "energy"};
+const std::vector<const char*> bound = {"move_time",         "cycle_time",     "residual_pp",
+                                        "peak_fraction_max", "saturated_time", "max_jerk"};
 }  // namespace result_tables
+
+const ComparisonRow* time_optimal_row(const Comparison& c) {
+  for (const auto& r : c.rows)
+    if (r.summary.profile == kTimeOptimalProfile && r.summary.ok) return &r;
+  return nullptr;
+}
+
+std::string ratio_cell(std::optional<double> value, std::optional<double> bound) {
+  if (!value || !bound || !(*bound > 0)) return "—";
+  return format_value("%.4g", *value / *bound) + "x";
+}
 
 std::string csv_cell(const ResultColumn& c, const Summary& s) {
   const auto v = c.value(s);

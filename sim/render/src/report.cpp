@@ -108,6 +108,28 @@ std::string report_html(const ReportInput& in) {
   }
   h += "</tbody>\n</table>\n";
 
+  // against the time-optimal bound (a path comparison with a topp run)
+  Comparison rows;
+  for (const auto& run : in.runs) rows.rows.push_back(run.row);
+  if (const ComparisonRow* bound = time_optimal_row(rows)) {
+    const auto& bound_columns = result_tables::bound;
+    h += "<h2>Against the time-optimal bound</h2>\n<p class=\"meta\">" + std::string(kTimeOptimalProfile) +
+         ": the fastest motion along the cubic spline's path within the limits (vmax, amax, torque; no jerk "
+         "limit); each profile's move and cycle as multiples of its</p>\n<table id=\"bound\">\n<thead><tr><th>"
+         "profile</th><th>move / " +
+         kTimeOptimalProfile + "</th><th>cycle / " + kTimeOptimalProfile + "</th>";
+    for (const char* k : bound_columns) h += "<th>" + xml_escape(result_column(k).heading) + "</th>";
+    h += "</tr></thead>\n<tbody>\n";
+    for (const auto& r : rows.rows) {
+      if (!r.summary.ok) continue;
+      h += "<tr><td>" + xml_escape(r.summary.profile) + "</td><td>" + ratio_cell(r.move_time, bound->move_time) +
+           "</td><td>" + ratio_cell(r.cycle_time, bound->cycle_time) + "</td>";
+      for (const char* k : bound_columns) h += "<td>" + html_cell(result_column(k), r.summary) + "</td>";
+      h += "</tr>\n";
+    }
+    h += "</tbody>\n</table>\n";
+  }
+
   // settling, overlaid
   if (!in.comparison_plots.empty()) {
     h += "<h2>Settling</h2>\n<div class=\"grid\">\n";

@@ -35,11 +35,28 @@ TEST(ResultsTableTest, EveryKeyOnceAndEveryTableFromTheRegistry) {
   for (const auto& c : result_columns()) EXPECT_TRUE(keys.insert(c.key).second) << c.key << " twice";
   for (const auto* table : {&result_tables::csv, &result_tables::csv_path, &result_tables::comparison_markdown,
                             &result_tables::path_markdown, &result_tables::vibration_markdown,
-                            &result_tables::sweep_markdown, &result_tables::report_html}) {
+                            &result_tables::sweep_markdown, &result_tables::report_html, &result_tables::bound}) {
     EXPECT_FALSE(table->empty());
     for (const char* k : *table) EXPECT_EQ(keys.count(k), 1u) << k;
   }
   EXPECT_THROW(result_column("no_such_metric"), std::logic_error);
+}
+
+TEST(ResultsTableTest, TheTimeOptimalRowAndTheRatiosToIt) {
+  Comparison c;
+  c.rows.resize(3);
+  c.rows[0].summary.profile = "bspline5";
+  c.rows[0].summary.ok = true;
+  c.rows[1].summary.profile = "topp";
+  c.rows[1].summary.ok = false;  // a failed topp is no bound
+  EXPECT_EQ(time_optimal_row(c), nullptr);
+  c.rows[1].summary.ok = true;
+  EXPECT_EQ(time_optimal_row(c), &c.rows[1]);
+  EXPECT_EQ(ratio_cell(3.4675, 2.4099), "1.439x");
+  EXPECT_EQ(ratio_cell(2.4099, 2.4099), "1x");
+  EXPECT_EQ(ratio_cell(std::nullopt, 2.0), "—");  // not settled: no cycle
+  EXPECT_EQ(ratio_cell(1.0, std::nullopt), "—");
+  EXPECT_EQ(ratio_cell(1.0, 0.0), "—");
 }
 
 TEST(ResultsTableTest, CellsAreFormattedAsDocumented) {

@@ -79,9 +79,24 @@ TEST(ReportTest, TableEscapesTextAndHighlightsTheShortestCycle) {
   EXPECT_NE(html.find("src=\"plots/with%20space.png\""), std::string::npos);
   EXPECT_NE(html.find("<video controls muted loop preload=\"metadata\" src=\"side_by_side.mp4\""), std::string::npos);
   EXPECT_NE(html.find("src=\"quintic/video.mp4\""), std::string::npos);
+  // no topp run: no table against the time-optimal bound
+  EXPECT_EQ(html.find("Against the time-optimal bound"), std::string::npos);
   // self-contained: nothing fetched from elsewhere
   EXPECT_EQ(html.find("http://"), std::string::npos);
   EXPECT_EQ(html.find("https://"), std::string::npos);
+}
+
+TEST(ReportTest, APathComparisonWithToppHasTheTableAgainstTheBound) {
+  ReportInput in;
+  in.runs.push_back({row("bspline5", true, 0.0), "", {}});
+  in.runs.push_back({row("topp", true, 0.1), "", {}});
+  in.runs[0].row.move_time = 1.5;
+  in.runs[0].row.cycle_time = 1.5;
+  const std::string html = report_html(in);
+  ASSERT_NE(html.find("<h2>Against the time-optimal bound</h2>"), std::string::npos);
+  // bspline5 takes 1.5x topp's move and 1.5 / 1.1 of its cycle
+  EXPECT_NE(html.find("<tr><td>bspline5</td><td>1.5x</td><td>1.364x</td>"), std::string::npos) << html;
+  EXPECT_NE(html.find("<tr><td>topp</td><td>1x</td><td>1x</td>"), std::string::npos);
 }
 
 // a real comparison rendered small: two profiles, a short hold

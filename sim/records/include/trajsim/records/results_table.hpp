@@ -14,6 +14,7 @@
 #include <string_view>
 #include <vector>
 
+#include "trajsim/records/comparison.hpp"
 #include "trajsim/records/summary.hpp"
 
 namespace trajsim::sim {
@@ -57,7 +58,20 @@ extern const std::vector<const char*> stop_markdown;
 extern const std::vector<const char*> sweep_markdown;
 /// report.html's comparison table
 extern const std::vector<const char*> report_html;
+/// comparison.md's and report.html's table against the time-optimal bound (after the two ratios)
+extern const std::vector<const char*> bound;
 }  // namespace result_tables
+
+/// The profile a path comparison measures the others against: the time-optimal motion along
+/// the cubic spline's path within the limits (planners::plan_topp).
+inline constexpr const char* kTimeOptimalProfile = "topp";
+
+/// The comparison's kTimeOptimalProfile row when that run succeeded, else nullptr.
+const ComparisonRow* time_optimal_row(const Comparison& c);
+
+/// value / bound as "1.439x" (4 significant digits); "—" when either is unset or the bound is
+/// not positive.
+std::string ratio_cell(std::optional<double> value, std::optional<double> bound);
 
 /// A CSV field: the value with 9 significant digits ("" when unset; a flag as true/false).
 std::string csv_cell(const ResultColumn& c, const Summary& s);
