@@ -37,9 +37,27 @@
 #include "sweep_command.hpp"
 #include "map_command.hpp"
 #include "tune_command.hpp"
+#include "trajsim/model/robot.hpp"
+#include "trajsim/physics/path_dynamics.hpp"
 #endif
 
 namespace {
+
+#ifdef TRAJSIM_HAVE_SIM
+// `plan --profile topp --robot FILE`: the robot's torques along a path and its limits
+trajsim::Result<trajsim::cli::PlanRobot> load_plan_robot(const std::string& file, double payload) {
+  auto robot = trajsim::sim::Robot::load(file);
+  if (!robot) return robot.error();
+  auto loaded = robot->with_payload(payload);
+  if (!loaded) return trajsim::Error{"--payload: " + loaded.error().message};
+  trajsim::cli::PlanRobot out;
+  out.dynamics = std::make_unique<trajsim::sim::RobotPathDynamics>(*loaded);
+  const auto effort = loaded->effort_limits(), velocity = loaded->velocity_limits();
+  out.effort.assign(effort.begin(), effort.end());
+  out.velocity.assign(velocity.begin(), velocity.end());
+  return out;
+}
+#endif
 
 // edit distance (Levenshtein) of two short strings
 size_t distance(std::string_view a, std::string_view b) {
@@ -94,12 +112,19 @@ namespace {
 
 // whether this executable runs the command line itself: its command (the first argument
 // that is not a flag) is plan or ik, or it is just --version; everything else, --help
-// included (it lists every command), is trajsim-sim's
+// included (it lists every command), and a plan with --robot (the robot's dynamics), is
+// trajsim-sim's
 bool runs_here(int argc, char** argv) {
   if (argc == 2 && std::string_view(argv[1]) == "--version") return true;
   for (int i = 1; i < argc; ++i) {
     const std::string_view a = argv[i];
     if (!a.empty() && a[0] == '-') return false;  // a top-level flag before the command
+    if (a == "plan") {
+      for (int k = i + 1; k < argc; ++k) {
+        const std::string_view f = argv[k];
+        if (f == "--robot" || f.substr(0, 8) == "--robot=") return false;
+      }
+    }
     return a == "plan" || a == "ik";
   }
   return false;
@@ -133,7 +158,11 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("trajsim ") + trajsim::kTrajsimVersion);
 
   std::map<std::string, std::function<int()>> commands;
+#ifdef TRAJSIM_HAVE_SIM
+  commands["plan"] = trajsim::cli::add_plan_command(app, load_plan_robot);
+#else
   commands["plan"] = trajsim::cli::add_plan_command(app);
+#endif
   commands["ik"] = trajsim::cli::add_ik_command(app);
 #ifdef TRAJSIM_HAVE_SIM
   commands["run"] = trajsim::cli::add_run_command(app);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -47,7 +48,38 @@ struct PlanOptions {
   std::string samples;
   std::optional<double> dt;
   std::vector<std::string> shapers;  // --shaper TYPE:FREQ_HZ[:ZETA], convolved in order
+  std::string robot;                 // --robot FILE: topp within its torque limits
+  double payload = 0;                // --payload KG at the robot's tool
+  double torque_fraction = 1;        // --torque-fraction F of the effort limits
+  PlanRobotLoader robot_loader;      // how --robot is loaded (none in the planner-only build)
 };
+
+// topp with --robot: the peak |tau| / limit of each joint over the grid points, both ends of
+// every interval (where the interpolation scheme constrains it)
+std::vector<double> topp_torque_use(const planners::ToppPlan& plan, const JointTrajectory& path,
+                                    planners::PathDynamics& dynamics, const std::vector<double>& limit) {
+  const std::size_t n = limit.size();
+  std::vector<double> q(n), dq(n), ddq(n), a(n), b(n), c(n), use(n, 0.0);
+  for (std::size_t i = 0; i < plan.s.size(); ++i) {
+    for (std::size_t j = 0; j < n; ++j) {
+      const auto& segs = path.axis(j).segments();
+      std::size_t k = 0;
+      while (k + 1 < segs.size() && segs[k + 1].start <= plan.s[i]) ++k;
+      const auto st = segs[k].eval(plan.s[i] - segs[k].start);
+      q[j] = st.q;
+      dq[j] = st.v;
+      ddq[j] = st.a;
+    }
+    dynamics.coefficients(q.data(), dq.data(), ddq.data(), a.data(), b.data(), c.data());
+    for (std::size_t side = 0; side < 2; ++side) {
+      if ((side == 0 && i == 0) || (side == 1 && i + 1 == plan.s.size())) continue;
+      const double u = plan.u[side == 0 ? i - 1 : i];
+      for (std::size_t j = 0; j < n; ++j)
+        use[j] = std::max(use[j], std::abs(a[j] * u + b[j] * plan.x[i] + c[j]) / limit[j]);
+    }
+  }
+  return use;
+}
 
 // the largest step of the acceleration between phases and at the ends (a jerk impulse: the
 // trapezoid's and LSPB's, and what a shaper leaves of them); 0 for a profile continuous in a
@@ -126,23 +158,58 @@ Result<JointTrajectory> plan_point_to_point(Family family, const PlanOptions& o)
 }
 
 // topp: the cubic spline through the via points at their times, time-optimal along it within
-// --vmax and --amax (both required: they bound the path speed)
-Result<JointTrajectory> plan_topp_via(const planners::ViaPoints& via, const PlanOptions& o) {
+// --vmax and --amax (both required without --robot: they bound the path speed); with --robot,
+// also within --torque-fraction of its effort limits (the payload at its tool), vmax defaulting
+// to the model's velocity limits and amax to none. With `torque_use` set, it receives each
+// joint's peak |tau| / limit (with --robot).
+Result<JointTrajectory> plan_topp_via(const planners::ViaPoints& via, const PlanOptions& o,
+                                      std::vector<double>* torque_use) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
   const std::size_t n = via.points.front().size();
-  if (o.vmax.empty() || o.amax.empty()) return Error{"--vmax and --amax: required for topp"};
-  auto vmax = axis_values("--vmax", o.vmax, n, 0);
+  std::optional<PlanRobot> robot;
+  if (!o.robot.empty()) {
+    if (!o.robot_loader) return Error{"--robot: this build has no simulation library (TRAJSIM_BUILD_SIM=OFF)"};
+    auto r = o.robot_loader(o.robot, o.payload);
+    if (!r) return Error{"--robot: " + r.error().message};
+    if (r->effort.size() != n) {
+      return Error{"--q0: " + std::to_string(n) + " values for a robot of " + std::to_string(r->effort.size()) +
+                   " joints (" + o.robot + ")"};
+    }
+    robot = std::move(r).value();
+  } else if (o.vmax.empty() || o.amax.empty()) {
+    return Error{"--vmax and --amax: required for topp (or --robot FILE for its limits)"};
+  }
+  if (!(o.torque_fraction > 0 && o.torque_fraction <= 1)) {
+    return invalid("--torque-fraction", o.torque_fraction, "must be in (0, 1]");
+  }
+  planners::ToppLimits lim;
+  auto vmax = axis_values("--vmax", o.vmax, n, kInf);
   if (!vmax) return vmax.error();
-  auto amax = axis_values("--amax", o.amax, n, 0);
+  auto amax = axis_values("--amax", o.amax, n, kInf);
   if (!amax) return amax.error();
+  lim.vmax = *vmax;
+  lim.amax = *amax;
+  if (robot) {
+    for (std::size_t j = 0; j < n; ++j) {
+      if (o.vmax.empty()) lim.vmax[j] = robot->velocity[j];
+      lim.torque.push_back(robot->effort[j] * o.torque_fraction);
+    }
+  }
   auto path = planners::plan_cubic_spline(via);
   if (!path) return path.error();
-  auto plan = planners::plan_topp(*path, {*vmax, *amax, {}});
+  auto plan = planners::plan_topp(*path, lim,
+                                  {planners::kDefaultToppGrid, planners::ToppDiscretization::interpolation,
+                                   robot ? robot->dynamics.get() : nullptr});
   if (!plan) return plan.error();
+  if (robot && torque_use != nullptr) {
+    std::vector<double> effort = robot->effort;
+    *torque_use = topp_torque_use(*plan, *path, *robot->dynamics, effort);
+  }
   return std::move(plan->trajectory);
 }
 
 // via points: --via holds the interior points; --q0/--qf the ends
-Result<JointTrajectory> plan_via(planners::PathFamily family, const PlanOptions& o) {
+Result<JointTrajectory> plan_via(planners::PathFamily family, const PlanOptions& o, std::vector<double>* torque_use) {
   using planners::PathFamily;
   planners::ViaPoints via;
   if (o.q0.empty() || o.qf.empty()) return Error{"--q0 and --qf are required for the " + o.profile + " profile"};
@@ -208,7 +275,7 @@ Result<JointTrajectory> plan_via(planners::PathFamily family, const PlanOptions&
     if (family == PathFamily::scurve) {
       return planners::plan_scurve_via(planners::via_states(opt->trajectory, opt->times), limits);
     }
-    if (family == PathFamily::topp) return plan_topp_via(via, o);
+    if (family == PathFamily::topp) return plan_topp_via(via, o, torque_use);
     return planners::plan_bspline5(via);
   }
   if (o.times.empty()) return Error{"--times: required for " + o.profile + " (one time per point, from 0)"};
@@ -232,7 +299,7 @@ Result<JointTrajectory> plan_via(planners::PathFamily family, const PlanOptions&
     }
     case PathFamily::bspline5: return planners::plan_bspline5(via);
     case PathFamily::scurve: break;  // refused above with --times
-    case PathFamily::topp: return plan_topp_via(via, o);
+    case PathFamily::topp: return plan_topp_via(via, o, torque_use);
     case PathFamily::lspb: {
       if (o.blend.empty()) return Error{"--blend: required for lspb (one blend time, or one per point) [s]"};
       auto blends = parse_list("--blend", o.blend);
@@ -351,11 +418,21 @@ std::optional<Error> write_samples(const JointTrajectory& traj, const std::strin
 int run_plan(const PlanOptions& o) {
   const std::string cmd = "plan";
   Result<JointTrajectory> traj = Error{""};
+  std::vector<double> torque_use;  // topp with --robot: peak |tau| / limit per joint
   // `scurve` is both: with --via it is the via-point family
   const auto family = planners::family_from_name(o.profile);
   const auto path_family = planners::path_family_from_name(o.profile);
+  if ((!o.robot.empty() || o.payload != 0 || o.torque_fraction != 1) && o.profile != "topp") {
+    return fail(cmd, Error{std::string(!o.robot.empty() ? "--robot"
+                                       : o.payload != 0 ? "--payload"
+                                                        : "--torque-fraction") +
+                           ": only for the topp profile (its torque limits)"});
+  }
+  if (o.robot.empty() && (o.payload != 0 || o.torque_fraction != 1)) {
+    return fail(cmd, Error{std::string(o.payload != 0 ? "--payload" : "--torque-fraction") + ": needs --robot"});
+  }
   if (path_family && (!family || !o.via.empty())) {
-    traj = plan_via(*path_family, o);
+    traj = plan_via(*path_family, o, &torque_use);
   } else if (family) {
     traj = plan_point_to_point(*family, o);
   } else {
@@ -400,6 +477,7 @@ int run_plan(const PlanOptions& o) {
       j["axes"] = nlohmann::ordered_json::array();
       for (const auto& p : traj->axes()) j["axes"].push_back(axis_json(p, label));
     }
+    if (!torque_use.empty()) j["peak_torque_fraction"] = torque_use;
     if (shaper) {
       j["shaper"] = {{"duration", shaper->duration()}, {"impulses", nlohmann::ordered_json::array()}};
       for (const auto& i : shaper->impulses)
@@ -417,14 +495,20 @@ int run_plan(const PlanOptions& o) {
       std::printf("\n");
     }
     print_table(*traj, label, path_family && (!family || !o.via.empty()));
+    if (!torque_use.empty()) {
+      std::printf("\npeak torque / limit at the grid points (limit x %s planned):", shown(o.torque_fraction).c_str());
+      for (double u : torque_use) std::printf(" %.4f", u);
+      std::printf("\n");
+    }
   }
   return 0;
 }
 
 }  // namespace
 
-std::function<int()> add_plan_command(CLI::App& app) {
+std::function<int()> add_plan_command(CLI::App& app, PlanRobotLoader robot_loader) {
   auto o = std::make_shared<PlanOptions>();
+  o->robot_loader = std::move(robot_loader);
   CLI::App* plan = app.add_subcommand("plan", "Plan one move and print its duration, phases, peaks and coefficients");
   plan->footer(
       "Units are yours: give positions in m, mm, rad or deg and limits in the same unit per s^k.\n"
@@ -438,7 +522,9 @@ std::function<int()> add_plan_command(CLI::App& app) {
       "the via states (q, v, a) of that bspline5 optimum (no --times; --vmax --amax --jmax needed).\n"
       "topp: the cubic spline through the via points (at --times, else at that bspline5 optimum's\n"
       "times) traversed time-optimally within --vmax and --amax (TOPP-RA, 1000 grid intervals;\n"
-      "with a robot's torque limits: a path scenario's topp profile).\n"
+      "--robot FILE (URDF or MJCF) adds its torque limits: the robot's inverse dynamics along the\n"
+      "path (MuJoCo, --payload KG at its tool; viscous friction left out), within\n"
+      "--torque-fraction of the effort limits; vmax defaults to the model's, amax to none.\n"
       "--shaper zvd:9.8:0.04 convolves the move with an input shaper for a 9.8 Hz mode of damping\n"
       "ratio 0.04 (the move ends later by the shaper's length); the impulses are printed first.\n"
       "A shaped polynomial has many segments: its one-segment coefficients are not printed.\n"
@@ -467,6 +553,10 @@ std::function<int()> add_plan_command(CLI::App& app) {
   plan->add_flag("--json", o->json, "print one JSON object instead of the table");
   plan->add_option("--samples", o->samples, "write samples to this CSV (t,q,v,a,j per axis)");
   plan->add_option("--dt", o->dt, "sample period for --samples [s]");
+  plan->add_option("--robot", o->robot, "topp: a robot file (URDF, MJCF) whose torque limits the plan keeps");
+  plan->add_option("--payload", o->payload, "topp with --robot: a payload at the tool [kg] (default 0)");
+  plan->add_option("--torque-fraction", o->torque_fraction,
+                   "topp with --robot: plan within this fraction of the effort limits (default 1)");
   plan->add_option("--shaper", o->shapers,
                    "TYPE:FREQUENCY_HZ[:DAMPING_RATIO]: shape the move (zv zvd zvdd mzv ei 2hump_ei); repeat for "
                    "several modes (convolved)");

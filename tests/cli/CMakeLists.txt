@@ -1,7 +1,12 @@
 # end-to-end tests of the trajsim executable: exit codes, JSON and CSV contracts
 find_package(nlohmann_json 3 REQUIRED)
 trajsim_add_test(plan_command_test SOURCES plan_command_test.cpp LIBS nlohmann_json::nlohmann_json LABEL cli)
-target_compile_definitions(plan_command_test PRIVATE TRAJSIM_BIN="$<TARGET_FILE:trajsim>")
+target_compile_definitions(plan_command_test PRIVATE TRAJSIM_BIN="$<TARGET_FILE:trajsim>"
+                                                     TRAJSIM_DEFAULT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(TARGET trajsim-sim)
+  # plan --robot runs in trajsim-sim (the robot's dynamics)
+  target_compile_definitions(plan_command_test PRIVATE TRAJSIM_HAVE_SIM=1)
+endif()
 target_include_directories(plan_command_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 add_dependencies(plan_command_test trajsim)
 trajsim_add_test(ik_command_test SOURCES ik_command_test.cpp LIBS trajsim::planners nlohmann_json::nlohmann_json LABEL cli)

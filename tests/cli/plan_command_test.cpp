@@ -7,11 +7,13 @@
 #include <string>
 #include <vector>
 
+#include "support/files.hpp"
 #include "support/run_command.hpp"
 
 namespace {
 
 using trajsim::testing::run_command;
+using trajsim::testing::source_dir;
 
 // appended in place: GCC 12 at -O3 warns (-Warray-bounds, a known false positive) on the
 // temporary of std::string(TRAJSIM_BIN) + " plan " + args
@@ -58,7 +60,50 @@ TEST(PlanCommandTest, ToppThroughViaPoints) {
   EXPECT_NE(t.out.find("phases 'topp' (--json lists them)"), std::string::npos) << t.out;
   auto bad = run_command(plan("--profile topp --q0 0 --via 0.75 --qf 1.5 --times 0,1,2 --vmax 1"));
   EXPECT_EQ(bad.status, 2);
-  EXPECT_EQ(bad.err, "trajsim plan: --vmax and --amax: required for topp\n");
+  EXPECT_EQ(bad.err, "trajsim plan: --vmax and --amax: required for topp (or --robot FILE for its limits)\n");
+}
+
+TEST(PlanCommandTest, ToppWithARobotKeepsItsTorqueLimits) {
+  // the SCARA's quill alone, 0.15 m down (tests/sim/physics/path_dynamics_test.cpp derives it):
+  // M = 2.5 kg, gravity 14.715 N, |tau| <= 150 N, 1.1 m/s: A = (150 + 14.715) / 2.5, D = (150 -
+  // 14.715) / 2.5, T = L / V + V / 2A + V / 2D = 0.154875 s. The spline between the two points
+  // has a zero tangent at its ends: measured 0.155343 s (+0.30 %, first order). The quill's
+  // torque reaches its limit at the grid points and its acceleration A.
+#ifndef TRAJSIM_HAVE_SIM
+  GTEST_SKIP() << "plan --robot needs the simulation build (TRAJSIM_BUILD_SIM=ON)";
+#endif
+  const std::string scara = source_dir() + "/models/scara/scara.xml";
+  auto r = run_command(
+      plan("--profile topp --robot " + scara + " --q0 0.3,0.8,0.03,0 --qf 0.3,0.8,0.18,0 --times 0,1 --json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const double g = 1.5 * 9.81, A = (150 + g) / 2.5, D = (150 - g) / 2.5, T = 0.15 / 1.1 + 1.1 / (2 * A) + 1.1 / (2 * D);
+  EXPECT_GT(j["duration"].get<double>(), T);
+  EXPECT_LT(j["duration"].get<double>(), T * 1.005);
+  EXPECT_NEAR(j["peak_torque_fraction"][2].get<double>(), 1.0, 1e-9);
+  EXPECT_NEAR(j["axes"][2]["peak"]["acceleration"].get<double>(), A, 1e-4 * A);
+  EXPECT_NEAR(j["axes"][2]["peak"]["velocity"].get<double>(), 1.1, 1e-4);
+  // the table's line, and what --robot refuses
+  auto t = run_command(plan("--profile topp --robot " + scara +
+                            " --q0 0.3,0.8,0.03,0 --qf 0.3,0.8,0.18,0 --times 0,1 --torque-fraction 0.5"));
+  EXPECT_NE(t.out.find("peak torque / limit at the grid points (limit x 0.5 planned): 0.0000 0.0000 0.5000 0.0000"),
+            std::string::npos)
+      << t.out;
+  const std::pair<std::string, std::string> bad[] = {
+      {"--profile topp --robot " + scara + " --q0 0 --qf 1 --times 0,1",
+       "trajsim plan: --q0: 1 values for a robot of 4 joints (" + scara + ")\n"},
+      {"--profile cubic_spline --robot " + scara + " --q0 0 --qf 1 --times 0,1",
+       "trajsim plan: --robot: only for the topp profile (its torque limits)\n"},
+      {"--profile topp --payload 2 --q0 0 --qf 1 --times 0,1 --vmax 1 --amax 1",
+       "trajsim plan: --payload: needs --robot\n"},
+      {"--profile topp --robot " + scara + " --q0 0.3,0.8,0.03,0 --qf 0.3,0.8,0.18,0 --times 0,1 --torque-fraction 2",
+       "trajsim plan: --torque-fraction = 2: must be in (0, 1]\n"},
+  };
+  for (const auto& [args, message] : bad) {
+    auto e = run_command(plan(args));
+    EXPECT_EQ(e.status, 2) << args;
+    EXPECT_EQ(e.err, message) << args;
+  }
 }
 
 TEST(PlanCommandTest, SCurveBetweenArbitraryStates) {
