@@ -11,6 +11,11 @@ add_executable(fuzz_planners fuzz_planners.cpp)
 target_link_libraries(fuzz_planners PRIVATE trajsim::planners)
 target_link_options(fuzz_planners PRIVATE -fsanitize=fuzzer)
 
+# the time-optimal path parameterization on a spline through arbitrary via points
+add_executable(fuzz_topp fuzz_topp.cpp)
+target_link_libraries(fuzz_topp PRIVATE trajsim::planners)
+target_link_options(fuzz_topp PRIVATE -fsanitize=fuzzer)
+
 # the scenario parser: the scenario area (with the path resolution it calls: glyph, IK),
 # instrumented for coverage (sim/CMakeLists.txt), without the rest of the simulation
 add_executable(fuzz_scenario fuzz_scenario.cpp)
@@ -27,7 +32,7 @@ target_link_options(fuzz_sweep PRIVATE -fsanitize=fuzzer)
 
 # all of them, as one goal (tools/fuzz.sh: cmake --build build-asan --target fuzzers)
 add_custom_target(fuzzers)
-add_dependencies(fuzzers fuzz_planners fuzz_scenario fuzz_sweep)
+add_dependencies(fuzzers fuzz_planners fuzz_topp fuzz_scenario fuzz_sweep)
 
 # a stored plan.json (the campaign area: only next to the simulation, TRAJSIM_SANITIZE)
 if(TARGET trajsim_campaign)

@@ -2,7 +2,8 @@
 # Builds the libFuzzer targets in the sanitizer build (tools/asan-build.sh: clang, ASan +
 # UBSan, build-asan/) and runs each for SECONDS (default 60), side by side. Seeds: every
 # shipped scenario and the bad-scenario corpus for the parser; one request per family
-# (fuzz/seed_planners.py) for the planners; the shipped sweep files for the sweep parser
+# (fuzz/seed_planners.py) for the planners; a few via-point paths (fuzz/seed_topp.py) for
+# plan_topp; the shipped sweep files for the sweep parser
 # (fuzz_sweep); a real sweep's plan.json (fuzz/seed_stored_plan.json) for the plan.json reader
 # (fuzz_stored_plan). The corpus grows in build-asan/fuzz/corpus/<target>/,
 # crashes land in build-asan/fuzz/crashes/ and are kept as regression inputs in
@@ -16,7 +17,7 @@ seconds=${1:-60}
 tools/asan-build.sh fuzzers
 work=build-asan/fuzz
 mkdir -p $work/crashes
-targets="fuzz_scenario fuzz_planners fuzz_sweep fuzz_stored_plan"
+targets="fuzz_scenario fuzz_planners fuzz_topp fuzz_sweep fuzz_stored_plan"
 # seeds, then the kept regression inputs, which must all pass
 for target in $targets; do
   corpus=$work/corpus/$target
@@ -24,6 +25,7 @@ for target in $targets; do
   case $target in
     fuzz_scenario) find scenarios tests/data/bad -name '*.yaml' -exec cp -n {} "$corpus"/ \; ;;
     fuzz_planners) python3 fuzz/seed_planners.py "$corpus" ;;
+    fuzz_topp) python3 fuzz/seed_topp.py "$corpus" ;;
     fuzz_sweep) cp -n scenarios/sweeps/*.yaml "$corpus"/ ;;
     fuzz_stored_plan) cp -n fuzz/seed_stored_plan.json "$corpus"/ ;;
   esac

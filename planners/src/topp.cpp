@@ -34,6 +34,8 @@
 // exact, of degree <= 6.
 #include "trajsim/planners/topp.hpp"
 
+#include "trajsim/planners/request.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -109,11 +111,19 @@ bool project_on_x(const std::vector<HalfPlane>& rows, double& lo, double& hi) {
   return true;
 }
 
-// the greatest u with alpha u <= beta - gamma x over rows (kInf when none bounds it)
+// the greatest u with alpha u <= beta - gamma x over rows (kInf when none bounds it). Each row
+// is allowed the rounding of its own terms, 4 eps (|beta| + |gamma x|): where beta - gamma x is
+// zero in exact arithmetic (x at the bound that row sets on K_i) and alpha is tiny (a joint
+// nearly at rest on the path), the rounded difference over alpha would be any number at all
+constexpr double kEps = std::numeric_limits<double>::epsilon();
 double greatest_u(const std::vector<HalfPlane>& rows, double x) {
   double ub = kInf;
-  for (const HalfPlane& r : rows)
-    if (r.alpha > 0) ub = std::min(ub, (r.beta - r.gamma * x) / r.alpha);
+  for (const HalfPlane& r : rows) {
+    if (r.alpha > 0) {
+      const double slack = 4 * kEps * (std::abs(r.beta) + std::abs(r.gamma * x));
+      ub = std::min(ub, (r.beta - r.gamma * x + slack) / r.alpha);
+    }
+  }
   return ub;
 }
 
@@ -153,11 +163,15 @@ std::optional<Error> check_inputs(const JointTrajectory& path, const ToppLimits&
     return invalid("path duration", path.duration(), "the path parameter's range must be positive and finite");
   }
   for (std::size_t j = 0; j < n; ++j) {
-    for (const Segment& seg : path.axis(j).segments())
+    for (const Segment& seg : path.axis(j).segments()) {
+      if (!std::all_of(seg.c.begin(), seg.c.end(), [](double c) { return std::isfinite(c); })) {
+        return Error{"path: joint " + std::to_string(j) + ": a segment's coefficients are not finite"};
+      }
       if (degree_of(seg.c) > 3) {
         return Error{"path: joint " + std::to_string(j) + ": a segment of degree " + std::to_string(degree_of(seg.c)) +
                      "; a TOPP path takes cubic segments (a spline through via points)"};
       }
+    }
   }
   const auto check = [&](const std::vector<double>& v, const char* name, bool optional) -> std::optional<Error> {
     if (optional && v.empty()) return std::nullopt;
@@ -165,8 +179,13 @@ std::optional<Error> check_inputs(const JointTrajectory& path, const ToppLimits&
       return Error{std::string(name) + ": " + std::to_string(v.size()) + " entries for " + std::to_string(n) +
                    " joints"};
     }
-    for (std::size_t j = 0; j < n; ++j)
-      if (!(v[j] > 0)) return invalid(std::string(name) + "[" + std::to_string(j) + "]", v[j], "must be > 0");
+    for (std::size_t j = 0; j < n; ++j) {
+      // the point-to-point planners' range (validation_error), or no limit
+      if (!(v[j] == kInf || supported_duration(v[j]))) {
+        return invalid(std::string(name) + "[" + std::to_string(j) + "]", v[j],
+                       "must be between 1e-15 and 1e15, or inf (no limit)");
+      }
+    }
     return std::nullopt;
   };
   if (auto e = check(limits.vmax, "vmax", false)) return e;
@@ -186,11 +205,10 @@ std::optional<Error> check_inputs(const JointTrajectory& path, const ToppLimits&
   return std::nullopt;
 }
 
-// the time from s0 to s within an interval of constant u starting at sd0^2 = x0 (stable for
-// both signs of u; 0 at s0)
-double time_within(double s0, double x0, double u, double s) {
-  if (s <= s0) return 0.0;
-  return 2 * (s - s0) / (std::sqrt(x0) + std::sqrt(std::max(0.0, x0 + 2 * u * (s - s0))));
+// sd at s within the interval [s0, s1] of constant u from x0 to x1 (x linear in s), from the
+// nearer end: x0 + 2 u (s - s0) near s1 would lose x1 to cancellation when x1 << x0
+double speed_within(double s0, double s1, double x0, double x1, double u, double s) {
+  return std::sqrt(std::max(0.0, s - s0 <= s1 - s ? x0 + 2 * u * (s - s0) : x1 - 2 * u * (s1 - s)));
 }
 
 }  // namespace
@@ -199,7 +217,10 @@ double ToppPlan::time_at(double at) const {
   if (!(at > s.front())) return 0.0;
   if (at >= s.back()) return t.back();
   const std::size_t i = static_cast<std::size_t>(std::upper_bound(s.begin(), s.end(), at) - s.begin()) - 1;
-  return t[i] + time_within(s[i], x[i], u[i], at);
+  const double sd = speed_within(s[i], s[i + 1], x[i], x[i + 1], u[i], at);
+  // from the nearer grid point (constant acceleration: the distance over the mean speed)
+  if (at - s[i] <= s[i + 1] - at) return t[i] + 2 * (at - s[i]) / (std::sqrt(x[i]) + sd);
+  return t[i + 1] - 2 * (s[i + 1] - at) / (sd + std::sqrt(x[i + 1]));
 }
 
 Result<ToppPlan> plan_topp(const JointTrajectory& path, const ToppLimits& limits, const ToppOptions& options) {
@@ -229,7 +250,9 @@ Result<ToppPlan> plan_topp(const JointTrajectory& path, const ToppLimits& limits
       p.rows.reserve(4 * n);
       for (std::size_t j = 0; j < n; ++j) {
         if (std::isfinite(limits.vmax[j]) && dq[j] != 0) {
-          p.xmax = std::min(p.xmax, limits.vmax[j] * limits.vmax[j] / (dq[j] * dq[j]));
+          // (vmax / q')^2, not vmax^2 / q'^2: a small q' squared would underflow
+          const double r = limits.vmax[j] / std::abs(dq[j]);
+          p.xmax = std::min(p.xmax, r * r);
         }
         add_pair(p.rows, dq[j], ddq[j], 0.0, limits.amax[j]);
       }
@@ -307,6 +330,11 @@ Result<ToppPlan> plan_topp(const JointTrajectory& path, const ToppLimits& limits
     plan.t[i + 1] = plan.t[i] + two_delta / speed;
   }
 
+  if (!supported_duration(plan.t[N])) {
+    return Error{"the motion would take " + format_number(plan.t[N]) +
+                 " s: beyond what a plan may take (1e-15 to 1e15 s; limits and path too far apart in scale)"};
+  }
+
   // q(s(t)) per joint
   std::vector<Profile> axes;
   axes.reserve(n);
@@ -316,22 +344,30 @@ Result<ToppPlan> plan_topp(const JointTrajectory& path, const ToppLimits& limits
     out.reserve(N + segs.size());
     std::size_t k = 0;
     for (std::size_t i = 0; i < N; ++i) {
-      const double s0 = plan.s[i], s1 = plan.s[i + 1], x0 = plan.x[i], u = plan.u[i];
-      // time from s0 to s within the interval (its end exactly as the forward pass had it)
-      const auto tau = [&](double s) { return s >= s1 ? plan.t[i + 1] - plan.t[i] : time_within(s0, x0, u, s); };
+      const double s0 = plan.s[i], s1 = plan.s[i + 1], x0 = plan.x[i], x1 = plan.x[i + 1], u = plan.u[i];
+      double start = plan.t[i];
       while (k + 1 < segs.size() && segs[k + 1].start <= s0) ++k;
       for (std::size_t m = k; m < segs.size(); ++m) {
         const Segment& seg = segs[m];
         const double seg_end = m + 1 < segs.size() ? segs[m + 1].start : L;
         const double a = std::max(s0, seg.start), b = std::min(s1, seg_end);
         if (b > a) {
-          const double ta = tau(a), tb = tau(b);
+          // constant acceleration from a to b: the time 2 (b - a) / (sd_a + sd_b), no difference
+          // of two times (which cancels when a piece is short beside its interval)
+          const double sda = speed_within(s0, s1, x0, x1, u, a), sdb = speed_within(s0, s1, x0, x1, u, b);
           Segment piece;
           piece.name = "topp";
-          piece.start = plan.t[i] + ta;
-          piece.duration = tb - ta;
-          const double sda = std::sqrt(std::max(0.0, x0 + 2 * u * (a - s0)));
+          piece.start = start;
+          piece.duration = 2 * (b - a) / (sda + sdb);
+          start += piece.duration;
           piece.c = compose(seg.c, 3, a - seg.start, sda, u / 2);
+          if (!std::all_of(piece.c.begin(), piece.c.end(), [](double c) { return std::isfinite(c); })) {
+            return Error{"path: joint " + std::to_string(j) + " at " + at_s(a) +
+                         ": its motion overflows (a path segment of length " + format_number(seg.duration) +
+                         " with coefficients up to " +
+                         format_number(std::max({std::abs(seg.c[1]), std::abs(seg.c[2]), std::abs(seg.c[3])})) +
+                         ": via points too close in time)"};
+          }
           out.push_back(piece);
         }
         if (seg_end >= s1) break;

@@ -303,8 +303,14 @@ TEST(ToppErrors, NameTheFieldAndTheValue) {
     return r ? std::string("ok") : r.error().message;
   };
   EXPECT_EQ(e({{1.0}, {1.0, 1.0}, {}}), "vmax: 1 entries for 2 joints");
-  EXPECT_EQ(e({{1.0, -2.0}, {1.0, 1.0}, {}}), "vmax[1] = -2: must be > 0");
-  EXPECT_EQ(e({{1.0, 1.0}, {1.0, NAN}, {}}), "amax[1] = nan: must be > 0");
+  EXPECT_EQ(e({{1.0, -2.0}, {1.0, 1.0}, {}}), "vmax[1] = -2: must be between 1e-15 and 1e15, or inf (no limit)");
+  EXPECT_EQ(e({{1.0, 1.0}, {1.0, NAN}, {}}), "amax[1] = nan: must be between 1e-15 and 1e15, or inf (no limit)");
+  EXPECT_EQ(e({{1.0, 1.0}, {1.0, 8e-320}, {}}),
+            "amax[1] = 7.99991093746146e-320: must be between 1e-15 and 1e15, or inf (no limit)");
+  EXPECT_EQ(
+      e({{1e-15, 1.0}, {1e-15, 1.0}, {}}),
+      "the motion would take 1001999999999999.1 s: beyond what a plan may take (1e-15 to 1e15 s; limits and path too far "
+      "apart in scale)");
   EXPECT_EQ(e({{1.0, 1.0}, {1.0, 1.0}, {1.0, 1.0}}), "torque: torque limits need the robot's dynamics (none given)");
   EXPECT_EQ(e({{1.0, 1.0}, {1.0, 1.0}, {}}, {1}), "grid = 1: the grid takes 2 to 1000000 intervals");
   EXPECT_EQ(e({{kInf, kInf}, {kInf, kInf}, {}}),
