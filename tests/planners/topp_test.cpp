@@ -130,8 +130,9 @@ TEST(ToppClosedFormProperty, OffTheGridTheErrorIsWithinTheSecondOrderBound) {
     EXPECT_LE(err, bound + 1e-12 * T) << "case " << n << ": N " << N << " L " << L << " A " << A << " D " << D;
     worst_ratio = std::max(worst_ratio, err / bound);
   }
-  // the bound is not loose by orders of magnitude: some cases come within a factor 3 of it
-  EXPECT_GT(worst_ratio, 0.3);
+  // the bound is tight: measured, the worst of the default seed's 1000 cases reaches 0.999 of it
+  EXPECT_GT(worst_ratio, 0.5);
+  RecordProperty("worst_error_over_bound", std::to_string(worst_ratio));
 }
 
 // One joint on a monotone cubic path: every motion of that joint from q0 to q1 is a timing of

@@ -47,8 +47,10 @@ struct ToppLimits {
 /// The most grid intervals a plan takes (memory grows linearly: a few hundred bytes each).
 inline constexpr std::size_t kMaxToppGrid = 1000000;
 
-/// The grid a plan takes unless told otherwise (scenarios' topp profile, `trajsim plan`): the
-/// duration is then within ~0.1 % of a fine grid's on the Omega path (docs/ARCHITECTURE.md, topp).
+/// The grid a plan takes unless told otherwise (scenarios' topp profile, `trajsim plan`). The
+/// error is of first order in the grid step: on the Omega path the duration is 0.37 % above the
+/// limit of ever finer grids (2.40990 s at 1000, 2.40327 s at 4000, 2.4011 s extrapolated;
+/// tests/data/toppra/), and 0.27 % where the torque limits bind.
 inline constexpr std::size_t kDefaultToppGrid = 1000;
 
 struct ToppOptions {
