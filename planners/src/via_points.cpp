@@ -115,6 +115,59 @@ Result<JointTrajectory> plan_cubic_spline(const ViaPoints& via, std::vector<doub
   return JointTrajectory(std::move(axes));
 }
 
+Result<JointTrajectory> plan_samples(const Samples& samples) {
+  const ViaPoints via{samples.times, samples.states.q};
+  if (auto e = check_via_points(via)) return *e;
+  const auto& st = samples.states;
+  const size_t n = via.times.size(), joints = via.points[0].size();
+  const bool with_v = !st.v.empty(), with_a = !st.a.empty();
+  if (with_a && !with_v) return Error{"accelerations: given without velocities (give both, or velocities alone)"};
+  if (!with_v) return plan_cubic_spline(via);
+  for (const auto* rows : {&st.v, &st.a}) {
+    if (rows->empty()) continue;
+    const char* what = rows == &st.v ? "velocities" : "accelerations";
+    if (rows->size() != n) {
+      return Error{std::string(what) + ": " + std::to_string(rows->size()) + " samples for " + std::to_string(n) +
+                   " positions"};
+    }
+    for (size_t k = 0; k < n; ++k) {
+      if ((*rows)[k].size() != joints) {
+        return Error{std::string(what) + ": sample " + std::to_string(k) + ": " + std::to_string((*rows)[k].size()) +
+                     " joints, expected " + std::to_string(joints)};
+      }
+      for (size_t i = 0; i < joints; ++i) {
+        if (!std::isfinite((*rows)[k][i])) {
+          return invalid(std::string(what) + ": sample " + std::to_string(k) + " joint " + std::to_string(i),
+                         (*rows)[k][i], "must be finite");
+        }
+      }
+    }
+  }
+  std::vector<Profile> axes;
+  for (size_t i = 0; i < joints; ++i) {
+    std::vector<Segment> segs;
+    for (size_t k = 0; k + 1 < n; ++k) {
+      const double t0 = via.times[k], h = via.times[k + 1] - t0;
+      const double p0 = st.q[k][i], p1 = st.q[k + 1][i], v0 = st.v[k][i], v1 = st.v[k + 1][i];
+      Segment s = hermite(t0, h, p0, v0, p1, v1);
+      if (with_a) {
+        // the quintic with p, v, a at 0 and h: c0..c2 from the start, c3..c5 from the end's three
+        // conditions (the standard quintic Hermite basis, solved in closed form)
+        const double a0 = st.a[k][i], a1 = st.a[k + 1][i], dp = p1 - p0;
+        s.c[2] = a0 / 2;
+        s.c[3] = (20 * dp - (8 * v1 + 12 * v0) * h - (3 * a0 - a1) * h * h) / (2 * h * h * h);
+        s.c[4] = (-30 * dp + (14 * v1 + 16 * v0) * h + (3 * a0 - 2 * a1) * h * h) / (2 * h * h * h * h);
+        s.c[5] = (12 * dp - 6 * (v1 + v0) * h + (a1 - a0) * h * h) / (2 * h * h * h * h * h);
+      }
+      s.name = "samples";
+      segs.push_back(s);
+    }
+    const bool at_rest = st.v.back()[i] == 0 && (!with_a || st.a.back()[i] == 0);
+    axes.emplace_back(std::move(segs), at_rest ? AfterEnd::rest : AfterEnd::frozen);
+  }
+  return JointTrajectory(std::move(axes));
+}
+
 Result<JointTrajectory> plan_lspb(const ViaPoints& via, std::vector<double> blends) {
   if (auto e = check_via_points(via)) return *e;
   const size_t n = via.times.size(), joints = via.points[0].size();

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <array>
 #include <cmath>
 #include <random>
 
@@ -242,6 +243,117 @@ TEST(ViaPointsTest, ErrorsNameTheViaPoint) {
   ASSERT_FALSE(overlap);
   EXPECT_NE(overlap.error().message.find("overlap"), std::string::npos) << overlap.error().message;
   EXPECT_EQ(plan_lspb(via, {0.1, -1, 0.1}).error().message, "blends[1] = -1: must be a positive finite number");
+}
+
+}  // namespace
+}  // namespace trajsim::planners
+
+namespace trajsim::planners {
+namespace {
+
+// a polynomial of degree <= 5 and its derivatives at t
+State poly_at(const std::array<double, 6>& c, double t) {
+  State s;
+  for (int k = 5; k >= 0; --k) s.q = s.q * t + c[k];
+  for (int k = 5; k >= 1; --k) s.v = s.v * t + k * c[k];
+  for (int k = 5; k >= 2; --k) s.a = s.a * t + k * (k - 1) * c[k];
+  return s;
+}
+
+// Samples of a polynomial of the interpolant's degree are reproduced exactly (the Hermite
+// interpolant of degree 2m - 1 on m conditions per end is unique): a quintic from q, v, a; a
+// cubic from q, v. Random polynomials, sample times and evaluation times; 1e-9 of the scale
+// (rounding of the closed-form coefficients over intervals of 0.05 to 1 s).
+TEST(SamplesProperty, AQuinticFromPositionsVelocitiesAndAccelerationsIsReproduced) {
+  std::mt19937_64 rng(testing::test_seed() + 3);
+  std::uniform_real_distribution<double> u(0, 1);
+  const int cases = std::max(1, testing::test_cases() / 10);
+  for (int n = 0; n < cases; ++n) {
+    const bool quintic = n % 2 == 0;
+    const int joints = 1 + n % 3, points = 2 + n % 6;
+    std::vector<std::array<double, 6>> c(joints);
+    for (auto& p : c)
+      for (int k = 0; k < 6; ++k) p[k] = (quintic || k < 4) ? 2 * u(rng) - 1 : 0.0;
+    Samples s;
+    double t = 0;
+    for (int k = 0; k < points; ++k) {
+      s.times.push_back(t);
+      std::vector<double> q, v, a;
+      for (const auto& p : c) {
+        const State st = poly_at(p, t);
+        q.push_back(st.q);
+        v.push_back(st.v);
+        a.push_back(st.a);
+      }
+      s.states.q.push_back(q);
+      s.states.v.push_back(v);
+      if (quintic) s.states.a.push_back(a);
+      t += 0.05 + u(rng);
+    }
+    auto traj = plan_samples(s);
+    ASSERT_TRUE(traj) << traj.error().message;
+    for (int m = 0; m < 20; ++m) {
+      const double at = s.times.back() * u(rng);
+      const auto got = traj->at(at);
+      for (int j = 0; j < joints; ++j) {
+        const State want = poly_at(c[j], at);
+        EXPECT_NEAR(got[j].q, want.q, 1e-9 * (1 + std::abs(want.q))) << "case " << n << " t " << at;
+        EXPECT_NEAR(got[j].v, want.v, 1e-9 * (1 + std::abs(want.v))) << "case " << n << " t " << at;
+        EXPECT_NEAR(got[j].a, want.a, 1e-8 * (1 + std::abs(want.a))) << "case " << n << " t " << at;
+      }
+    }
+    if (HasFailure()) return;
+  }
+}
+
+// Between samples that no polynomial joins: the quintic interpolant is C2 (acceleration
+// continuous at every sample, equal to the given one), the cubic C1 (velocity continuous and
+// given; acceleration steps), positions only the clamped cubic spline itself.
+TEST(SamplesTest, ContinuityIsWhatTheDataGive) {
+  Samples s;
+  s.times = {0, 0.4, 1.0, 1.3};
+  s.states.q = {{0.0}, {0.3}, {0.2}, {0.9}};
+  s.states.v = {{0.0}, {1.0}, {-0.5}, {0.0}};
+  s.states.a = {{0.0}, {2.0}, {1.0}, {0.0}};
+  const auto quintic = plan_samples(s).value();
+  const auto& segs = quintic.axis(0).segments();
+  ASSERT_EQ(segs.size(), 3u);
+  for (std::size_t k = 0; k + 1 < segs.size(); ++k) {
+    const State left = segs[k].eval(segs[k].duration), right = segs[k + 1].eval(0);
+    EXPECT_NEAR(left.q, s.states.q[k + 1][0], 1e-12);
+    EXPECT_NEAR(left.v, s.states.v[k + 1][0], 1e-12);
+    EXPECT_NEAR(left.a, s.states.a[k + 1][0], 1e-11);
+    EXPECT_NEAR(right.a, s.states.a[k + 1][0], 1e-12);
+    EXPECT_EQ(segs[k].name, std::string("samples"));
+  }
+  s.states.a.clear();
+  const auto cubic = plan_samples(s).value();
+  const auto& c = cubic.axis(0).segments();
+  EXPECT_NEAR(c[0].eval(c[0].duration).v, 1.0, 1e-12);
+  EXPECT_NEAR(c[1].eval(0).v, 1.0, 1e-12);
+  EXPECT_GT(std::abs(c[0].eval(c[0].duration).a - c[1].eval(0).a), 0.1);  // a C1 join
+  s.states.v.clear();
+  const auto spline = plan_samples(s).value();
+  const auto ref = plan_cubic_spline({s.times, s.states.q}).value();
+  for (double t : {0.1, 0.5, 1.2}) EXPECT_EQ(spline.at(t)[0].q, ref.at(t)[0].q);
+}
+
+TEST(SamplesTest, ErrorsNameTheSampleAndTheJoint) {
+  Samples s;
+  s.times = {0, 1};
+  s.states.q = {{0.0, 0.0}, {1.0, 1.0}};
+  s.states.a = {{0.0, 0.0}, {0.0, 0.0}};
+  EXPECT_EQ(plan_samples(s).error().message,
+            "accelerations: given without velocities (give both, or velocities alone)");
+  s.states.a.clear();
+  s.states.v = {{0.0, 0.0}};
+  EXPECT_EQ(plan_samples(s).error().message, "velocities: 1 samples for 2 positions");
+  s.states.v = {{0.0, 0.0}, {0.0}};
+  EXPECT_EQ(plan_samples(s).error().message, "velocities: sample 1: 1 joints, expected 2");
+  s.states.v = {{0.0, 0.0}, {0.0, NAN}};
+  EXPECT_EQ(plan_samples(s).error().message, "velocities: sample 1 joint 1 = nan: must be finite");
+  s.times = {0, 0};
+  EXPECT_EQ(plan_samples(s).error().message, "times[1] = 0: times must increase strictly");
 }
 
 }  // namespace

@@ -45,6 +45,25 @@ struct ViaStates {
   std::vector<std::vector<double>> q, v, a;
 };
 
+/// Time-stamped samples of a trajectory made elsewhere (a user's own planner): at times[k]
+/// the positions q[k], and optionally the velocities v[k] and accelerations a[k] (each either
+/// empty or one row per sample, one column per joint).
+struct Samples {
+  std::vector<double> times;  //!< strictly increasing, times[0] = 0 [s]
+  ViaStates states;           //!< q (required), v, a (optional: empty, or given at every sample)
+};
+
+/// The trajectory through the samples by the interpolant their data determine exactly, on
+/// each interval between two samples (phases "samples"):
+///  - q, v and a: the quintic Hermite matching q, v, a at both ends (C2; a quintic, e.g. a
+///    quintic move sampled anywhere, is reproduced exactly);
+///  - q and v: the cubic Hermite matching q and v at both ends (C1: the acceleration steps at
+///    the samples, as ROS's joint_trajectory_controller interpolates such a trajectory);
+///  - q only: the clamped cubic spline through the points (plan_cubic_spline: C2, at rest at
+///    both ends; ROS would interpolate linearly, with velocity steps a controller cannot track).
+/// Errors name the sample and the joint.
+Result<JointTrajectory> plan_samples(const Samples& samples);
+
 /// The states of `traj` at `times` (e.g. a bspline5 optimum at its via times); magnitudes
 /// below 1e-15 (a zero, rounded) are written as 0.
 ViaStates via_states(const JointTrajectory& traj, const std::vector<double>& times);
