@@ -47,7 +47,11 @@ std::vector<std::string> default_profiles() {
 }
 
 std::vector<std::string> default_profiles(const Scenario& s) {
-  return s.cartesian ? path_profiles() : default_profiles();
+  if (s.cartesian) return path_profiles();
+  auto out = default_profiles();
+  // a trajectory made elsewhere, beside every family between the same start and goal
+  if (s.profile.samples) out.insert(out.begin(), kSamplesProfile);
+  return out;
 }
 
 Result<Comparison> compare_scenario(const Scenario& s, const std::vector<std::string>& profiles,

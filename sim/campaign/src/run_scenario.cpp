@@ -499,6 +499,26 @@ Result<PathPlan> plan_path(const Scenario& s, const Robot& robot, const std::str
   return PathPlan{std::move(*traj), std::move(optimum).value(), std::move(r)};
 }
 
+Result<planners::JointTrajectory> plan_samples_of(const Scenario& s, const Robot& robot) {
+  if (!s.profile.samples) {
+    return Error{where(s, "profile") +
+                 ": profile.file: the samples profile needs a trajectory file (profile: {type: "
+                 "samples, file: traj.csv})"};
+  }
+  const auto& file = *s.profile.samples;
+  const auto names = robot.joint_names();
+  if (file.joints != names) {
+    std::string want, got;
+    for (const auto& n : names) want += (want.empty() ? "" : ", ") + n;
+    for (const auto& n : file.joints) got += (got.empty() ? "" : ", ") + n;
+    return Error{where(s, "profile.file") + ": profile.file: " + s.profile.file + ": the columns name the joints " +
+                 got + "; the robot's are " + want + " (q:NAME columns in the robot's order)"};
+  }
+  auto traj = planners::plan_samples(file.samples);
+  if (!traj) return Error{where(s, "profile.file") + ": profile.file: " + s.profile.file + ": " + traj.error().message};
+  return traj;
+}
+
 Result<planners::JointTrajectory> plan_scenario(const Scenario& s, const Robot& robot, const std::string& profile,
                                                 const ClosedLoopSummary* modes) {
   if (s.cartesian) {
@@ -508,6 +528,11 @@ Result<planners::JointTrajectory> plan_scenario(const Scenario& s, const Robot& 
   }
   auto name = parse_profile_name(profile);
   if (!name) return Error{where(s) + ": " + name.error().message};
+  if (name->family == kSamplesProfile) {
+    auto traj = plan_samples_of(s, robot);
+    if (!traj) return traj.error();
+    return shaped(s, std::move(traj).value(), *name, modes);
+  }
   const auto family = planners::family_from_name(name->family);
   if (!family) {
     const bool is_via = planners::path_family_from_name(name->family).has_value();

@@ -12,6 +12,8 @@
 #include <numbers>
 #include <set>
 #include <sstream>
+#include <string_view>
+#include <tuple>
 
 #include "trajsim/planners/bspline5_optimizer.hpp"
 #include "trajsim/io/input_file.hpp"
@@ -75,10 +77,54 @@ Err read_shaper(const YamlReader& r, const YAML::Node& n, const std::string& pat
   return std::nullopt;
 }
 
+// profile.file: the samples profile's trajectory, loaded; start and goal from its first and last
+// samples, or checked against them
+Err read_samples(const YamlReader& r, const YAML::Node& root, const std::string& base_dir, Scenario& s) {
+  const YAML::Node& n = root["profile"];
+  if (!present(n["file"])) {
+    if (s.profile.type == "samples") {
+      return r.error(n, "profile.file", "missing (the samples profile's trajectory: a CSV of t,q:JOINT,...)");
+    }
+    return std::nullopt;
+  }
+  if (s.cartesian) return r.error(n["file"], "profile.file", "not used with `path:` (the path sets the move)");
+  if (s.profile.type != "samples") {
+    return r.error(n["file"], "profile.file",
+                   "the samples profile's trajectory, but profile.type is '" + s.profile.type + "'");
+  }
+  std::string file;
+  if (auto e = r.text(n["file"], "profile.file", file)) return e;
+  const fs::path f(file);
+  s.profile.file = (f.is_absolute() ? f : fs::path(base_dir) / f).lexically_normal().string();
+  auto loaded = load_samples_file(s.profile.file);
+  if (!loaded) return r.error(n["file"], "profile.file", loaded.error().message);
+  const auto& q = loaded->samples.states.q;
+  for (auto [key, ends, row] : {std::tuple{"start", &s.start, &q.front()}, {"goal", &s.goal, &q.back()}}) {
+    if (ends->empty()) {
+      *ends = *row;
+      continue;
+    }
+    if (ends->size() != row->size()) {
+      return r.error(root[key], key,
+                     std::to_string(ends->size()) + " joints, the trajectory file " + std::to_string(row->size()));
+    }
+    for (std::size_t j = 0; j < row->size(); ++j) {
+      if (std::abs((*ends)[j] - (*row)[j]) > 1e-9 * (1 + std::abs((*row)[j]))) {
+        return r.error(root[key], key,
+                       "joint " + std::to_string(j) + " is " + format_number((*ends)[j]) + ", the trajectory file's " +
+                           (std::string_view(key) == "start" ? "first" : "last") + " sample " +
+                           format_number((*row)[j]) + " (leave " + key + " out to take the file's)");
+      }
+    }
+  }
+  s.profile.samples = std::move(loaded).value();
+  return std::nullopt;
+}
+
 Err read_profile(const YamlReader& r, const YAML::Node& n, ProfileSpec& p) {
   if (auto e = r.known_keys(n, "profile",
                             {"type", "duration", "vmax", "amax", "jmax", "weight_time", "weight_jerk", "jerk_objective",
-                             "torque_fraction", "shaper"})) {
+                             "torque_fraction", "file", "shaper"})) {
     return e;
   }
   if (present(n["shaper"])) {
@@ -623,13 +669,16 @@ Result<Scenario> read_scenario(const YamlReader& r, const YAML::Node& root, cons
     s.goal = resolved->joints.back();
     s.cartesian = std::move(resolved).value();
   } else {
+    // a trajectory file (the samples profile) sets the move when start and goal are left out
+    const bool from_file = present(root["profile"]) && root["profile"].IsMap() && present(root["profile"]["file"]);
     for (auto [key, dst] : {std::pair{"start", &s.start}, {"goal", &s.goal}}) {
+      if (!present(root[key]) && from_file) continue;
       if (!present(root[key])) return r.error(root, key, "missing (a list of joint positions)");
       if (!root[key].IsSequence()) return r.error(root[key], key, "expected a list of joint positions");
       if (auto e = r.numbers(root[key], key, *dst)) return *e;
     }
   }
-  if (s.start.size() != s.goal.size()) {
+  if (s.start.size() != s.goal.size() && !s.start.empty() && !s.goal.empty()) {
     return r.error(root["goal"], "goal",
                    std::to_string(s.goal.size()) + " joints, but start has " + std::to_string(s.start.size()));
   }
@@ -637,6 +686,7 @@ Result<Scenario> read_scenario(const YamlReader& r, const YAML::Node& root, cons
   // groups
   if (!present(root["profile"])) return r.error(root, "profile", "missing (at least `type:`)");
   if (auto e = read_profile(r, root["profile"], s.profile)) return *e;
+  if (auto e = read_samples(r, root, base_dir, s)) return *e;
   if (s.cartesian && s.profile.duration) {
     return r.error(root["profile"]["duration"], "profile.duration",
                    "not used with `path:` (the bspline5 optimizer sets the via point times)");

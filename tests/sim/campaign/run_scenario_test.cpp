@@ -489,6 +489,43 @@ TEST(RunScenarioTest, ToppAgreesWithToppraOnTheOmegaPath) {
   EXPECT_LT(t.trajectory.duration(), plan_path(s, robot, "bspline5")->trajectory.duration());
 }
 
+// A trajectory written by another tool (scenarios/ur5_samples.yaml: Ruckig's plan of ur5_p2p's
+// move, sampled every 10 ms with q, qd, qdd) against trajsim's own S-curve between the same
+// states within the same limits: both are time-optimal and jerk-limited, so the durations agree
+// (to Ruckig's rounding) and, time-synchronized alike, the motions too. Measured: durations equal
+// to 2.2e-16 s, the references within 1.4e-7 rad and 5.5e-5 rad/s of each other (the quintic
+// between 10 ms samples of a jerk-limited motion). Asserted 1e-12 s, 1e-5 rad and 5e-4 rad/s.
+TEST(RunScenarioTest, ATrajectoryFromRuckigFollowsTrajsimsOwnScurve) {
+  const Scenario s = load_scenario(source_dir() + "/scenarios/ur5_samples.yaml").value();
+  const Robot robot = Robot::load(s.robot).value();
+  const auto samples = plan_scenario(s, robot, "samples").value();
+  const auto scurve = plan_scenario(s, robot, "scurve").value();
+  EXPECT_NEAR(samples.duration(), scurve.duration(), 1e-12);
+  RecordProperty("duration_difference", format_number(samples.duration() - scurve.duration()));
+  double dq = 0, dv = 0;
+  for (int k = 0; k <= 2000; ++k) {
+    const double t = samples.duration() * k / 2000;
+    const auto a = samples.at(t), b = scurve.at(t);
+    for (std::size_t j = 0; j < a.size(); ++j) {
+      dq = std::max(dq, std::abs(a[j].q - b[j].q));
+      dv = std::max(dv, std::abs(a[j].v - b[j].v));
+    }
+  }
+  RecordProperty("max_position_difference", format_number(dq));
+  RecordProperty("max_velocity_difference", format_number(dv));
+  EXPECT_LT(dq, 1e-5);
+  EXPECT_LT(dv, 5e-4);
+  // the columns must be the robot's joints in its order
+  Scenario swapped = s;
+  std::swap(swapped.profile.samples->joints[0], swapped.profile.samples->joints[1]);
+  auto bad = plan_scenario(swapped, robot, "samples");
+  ASSERT_FALSE(bad);
+  EXPECT_NE(
+      bad.error().message.find("the columns name the joints shoulder_lift_joint, shoulder_pan_joint, elbow_joint"),
+      std::string::npos)
+      << bad.error().message;
+}
+
 TEST(RunScenarioTest, TheMaxJerkObjectiveKeepsTheTimeAndLowersTheJerkBound) {
   // profile.jerk_objective: max re-times the via points at the integral optimum's execution
   // time for the least largest jerk control point (planners::optimize_bspline5_max_jerk)

@@ -68,7 +68,16 @@ Result<PathPlan> plan_path(const Scenario& s, const Robot& robot, const std::str
 Result<std::optional<planners::Shaper>> scenario_shaper(const Scenario& s, const ProfileName& profile,
                                                         const ClosedLoopSummary* modes);
 
-/// Plans the scenario's move on the robot with the given profile name: a point-to-point
+/// The profile whose reference is a trajectory made elsewhere (`profile: {type: samples, file:
+/// traj.csv}`: scenario/samples_file.hpp).
+inline constexpr const char* kSamplesProfile = "samples";
+
+/// The samples profile's reference: the trajectory file through planners::plan_samples (the
+/// interpolant its columns determine), its q:NAME columns the robot's joints in order. Errors
+/// name the key and the file.
+Result<planners::JointTrajectory> plan_samples_of(const Scenario& s, const Robot& robot);
+
+/// Plans the scenario's move on the robot with the given profile name: the samples profile, a point-to-point
 /// family for start/goal scenarios, a via-point family (plan_path) for path scenarios, then
 /// shapes it (scenario_shaper; `modes` are needed for shapers designed on a mode). Limits
 /// are scenario_limits(). Errors name the key.

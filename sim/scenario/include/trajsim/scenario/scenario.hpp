@@ -16,6 +16,7 @@
 #include "trajsim/planners/shaper.hpp"
 #include "trajsim/planners/stop.hpp"
 #include "trajsim/scenario/cartesian_path.hpp"
+#include "trajsim/scenario/samples_file.hpp"
 
 namespace trajsim::sim {
 
@@ -68,6 +69,10 @@ struct ProfileSpec {
   /// Path scenarios, `profile.torque_fraction`: the topp profile plans within this fraction of
   /// every joint's effort limit (0 < f <= 1; e.g. 0.9 leaves 10 % to the feedback).
   double torque_fraction = 1.0;
+  /// `profile.file` (the samples profile): the trajectory file, resolved against the scenario's
+  /// directory, and what it holds (samples_file.hpp); empty and unset otherwise.
+  std::string file;
+  std::optional<SamplesFile> samples;
   /// `shaper:` (a mapping, or a list of them for several modes: their shapers convolved).
   std::vector<ShaperSpec> shaper;
 };
