@@ -111,20 +111,30 @@ bool project_on_x(const std::vector<HalfPlane>& rows, double& lo, double& hi) {
   return true;
 }
 
-// the greatest u with alpha u <= beta - gamma x over rows (kInf when none bounds it). Each row
-// is allowed the rounding of its own terms, 4 eps (|beta| + |gamma x|): where beta - gamma x is
-// zero in exact arithmetic (x at the bound that row sets on K_i) and alpha is tiny (a joint
-// nearly at rest on the path), the rounded difference over alpha would be any number at all
+// the greatest u with alpha u <= beta - gamma x over rows (kInf when none bounds it). x lies in
+// K_i, so some u satisfies every row; when rounding says otherwise (the least upper bound below
+// the greatest lower one: x at the bound of K_i that a row with a tiny alpha sets, where beta -
+// gamma x is zero in exact arithmetic and its rounding over alpha any number at all), each row
+// is allowed the rounding of its own terms, 4 eps (|beta| + |gamma x|), and the bounds taken
+// again
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 double greatest_u(const std::vector<HalfPlane>& rows, double x) {
-  double ub = kInf;
-  for (const HalfPlane& r : rows) {
-    if (r.alpha > 0) {
-      const double slack = 4 * kEps * (std::abs(r.beta) + std::abs(r.gamma * x));
-      ub = std::min(ub, (r.beta - r.gamma * x + slack) / r.alpha);
+  const auto bounds = [&](double eps) {
+    double lb = -kInf, ub = kInf;
+    for (const HalfPlane& r : rows) {
+      if (r.alpha == 0) continue;
+      const double bound = (r.beta - r.gamma * x + eps * (std::abs(r.beta) + std::abs(r.gamma * x))) / r.alpha;
+      if (r.alpha > 0) {
+        ub = std::min(ub, bound);
+      } else {
+        lb = std::max(lb, bound);
+      }
     }
-  }
-  return ub;
+    return std::pair{lb, ub};
+  };
+  const auto [lb, ub] = bounds(0);
+  if (ub >= lb) return ub;
+  return bounds(4 * kEps).second;
 }
 
 std::string at_s(double s) { return "s = " + format_number(s); }

@@ -39,6 +39,7 @@ std::string verdict_text(const sim::Verdict& v, const sim::Summary& s) {
         sim::format_value(" > %.4g mm)", v.tool_error_bound * 1e3));
   }
   if (v.model_mismatch) add("model_mismatch (" + v.mismatch + ")");
+  if (v.reference_over_limits) add("reference_over_limits (" + v.over_limits + ")");
   return t;
 }
 
@@ -143,7 +144,9 @@ std::function<int()> add_run_command(CLI::App& app) {
       "summary.json's verdict (and the verdict line) flags a run that completed but did not do what\n"
       "was asked: torque_saturated, not_settled, tracking_error (tool max error over the move above\n"
       "the scenario's tool_error_bound, default 10 mm), model_mismatch (the controller's payload is\n"
-      "not the plant's); --strict exits 1 on any flag.\n"
+      "not the plant's), reference_over_limits (the reference passes vmax, amax or jmax by more than\n"
+      "0.1 %: a samples trajectory, LSPB at the bspline5 times; jmax not for trapezoidal, lspb, topp);\n"
+      "--strict exits 1 on any flag.\n"
       "Exit status: 0 ran (see ok and the verdict), 1 rendering failed (the run's files are\n"
       "complete) or --strict and a flag, 2 bad input, 130 interrupted.");
   run->add_option("scenario", o->scenario, "scenario YAML file")->required();

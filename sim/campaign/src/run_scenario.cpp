@@ -551,8 +551,54 @@ Result<planners::JointTrajectory> plan_scenario(const Scenario& s, const Robot& 
   return shaped(s, std::move(traj).value(), *name, modes);
 }
 
-Verdict judge_run(const Summary& summary, const Scenario& s) {
+std::vector<planners::Peaks> reference_peaks(const planners::JointTrajectory& traj, const Scenario& s,
+                                             const std::string& family) {
+  std::vector<planners::Peaks> out;
+  for (const auto& axis : traj.axes()) out.push_back(axis.peaks());
+  if (family == kSamplesProfile && s.profile.samples) {
+    // the file's own numbers where it gives them (the interpolant between samples adds its own
+    // overshoot); no jerk: the file has none
+    const auto& st = s.profile.samples->samples.states;
+    for (std::size_t j = 0; j < out.size(); ++j) {
+      out[j].jerk = 0;
+      if (!st.v.empty()) {
+        out[j].velocity = 0;
+        for (const auto& row : st.v) out[j].velocity = std::max(out[j].velocity, std::abs(row[j]));
+      }
+      if (!st.a.empty()) {
+        out[j].acceleration = 0;
+        for (const auto& row : st.a) out[j].acceleration = std::max(out[j].acceleration, std::abs(row[j]));
+      }
+    }
+  } else if (family == "trapezoidal" || family == "lspb" || family == "topp") {
+    for (auto& p : out) p.jerk = 0;  // a family that takes no jerk limit is not held to one
+  }
+  return out;
+}
+
+std::string reference_over_limits(const std::vector<planners::Peaks>& peaks,
+                                  const std::vector<planners::Limits>& limits, const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t j = 0; j < peaks.size() && j < limits.size(); ++j) {
+    const auto& p = peaks[j];
+    const std::tuple<const char*, double, std::optional<double>, const char*> checks[] = {
+        {"velocity", p.velocity, limits[j].vmax, "vmax"},
+        {"acceleration", p.acceleration, limits[j].amax, "amax"},
+        {"jerk", p.jerk, limits[j].jmax, "jmax"}};
+    for (const auto& [what, peak, limit, key] : checks) {
+      if (!limit || !(peak > *limit * (1 + Verdict::kLimitTolerance))) continue;
+      out += out.empty() ? "" : "; ";
+      out += "joint " + std::to_string(j) + (j < names.size() ? " (" + names[j] + ")" : "") + " " + what + " " +
+             format_value("%.4g", peak) + " > " + key + " " + format_value("%.4g", *limit);
+    }
+  }
+  return out;
+}
+
+Verdict judge_run(const Summary& summary, const Scenario& s, const std::string& over_limits) {
   Verdict v;
+  v.over_limits = over_limits;
+  v.reference_over_limits = !over_limits.empty();
   v.saturated_time = summary.torque.saturated_time;
   v.saturated_fraction = summary.duration + s.hold > 0 ? v.saturated_time / (summary.duration + s.hold) : 0;
   v.torque_saturated = v.saturated_time > 0;
@@ -574,7 +620,8 @@ Verdict judge_run(const Summary& summary, const Scenario& s) {
   const std::pair<bool, const char*> flags[] = {{v.torque_saturated, "torque_saturated"},
                                                 {v.not_settled, "not_settled"},
                                                 {v.tracking_error, "tracking_error"},
-                                                {v.model_mismatch, "model_mismatch"}};
+                                                {v.model_mismatch, "model_mismatch"},
+                                                {v.reference_over_limits, "reference_over_limits"}};
   for (const auto& [raised, name] : flags) {
     if (raised) v.flags.emplace_back(name);
   }
@@ -845,7 +892,13 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
     report.summary.disturbances = describe_disturbances(s, *robot, disturbances, outcome);
     report.summary.disturbances->stop = stop;
   }
-  report.summary.verdict = judge_run(report.summary, s);
+  {
+    // the reference against the limits
+    const auto fam = parse_profile_name(profile);
+    report.summary.verdict = judge_run(report.summary, s,
+                                       reference_over_limits(reference_peaks(*traj, s, fam ? fam->family : profile),
+                                                             scenario_limits(s, *robot), robot->joint_names()));
+  }
   // the pair: run.h5 complete, then summary.json naming its bytes and digest, renamed as one unit
   auto h5 = (*recorder)->close();
   if (!h5) return h5.error();

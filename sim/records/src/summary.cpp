@@ -392,6 +392,10 @@ Result<Summary> read_summary(const J& j) {
     v.tool_error_bound = r.number(vd, "verdict", "tool_error_bound");
     v.model_mismatch = r.boolean(vd, "verdict", "model_mismatch");
     v.mismatch = r.text(vd, "verdict", "mismatch");
+    if (vd.contains("reference_over_limits")) {
+      v.reference_over_limits = r.boolean(vd, "verdict", "reference_over_limits");
+      v.over_limits = r.text(vd, "verdict", "over_limits");
+    }
     if (const J* fl = r.get(vd, "verdict", "flags"); fl != nullptr) {
       if (!fl->is_array()) r.error = Error{"verdict.flags: expected an array of names"};
       for (std::size_t i = 0; fl->is_array() && i < fl->size(); ++i) {
@@ -720,6 +724,8 @@ ordered_json to_json(const Summary& s) {
     vd["tool_error_bound"] = number(s.verdict->tool_error_bound);
     vd["model_mismatch"] = s.verdict->model_mismatch;
     vd["mismatch"] = s.verdict->mismatch;
+    vd["reference_over_limits"] = s.verdict->reference_over_limits;
+    vd["over_limits"] = s.verdict->over_limits;
     vd["flags"] = s.verdict->flags;
   }
   if (s.record) {

@@ -526,6 +526,35 @@ TEST(RunScenarioTest, ATrajectoryFromRuckigFollowsTrajsimsOwnScurve) {
       << bad.error().message;
 }
 
+// The verdict checks every reference against the scenario's limits: Ruckig's trajectory keeps
+// ur5_samples' (its samples' velocity peaks at vmax 1.5, acceleration at amax 6: within the 0.1 %
+// tolerance), not a vmax of 1.2; a trapezoid is not held to jmax (it takes no jerk limit), an
+// S-curve is and keeps it.
+TEST(RunScenarioTest, TheVerdictFlagsAReferenceOverTheLimits) {
+  Scenario s = load_scenario(source_dir() + "/scenarios/ur5_samples.yaml").value();
+  const Robot robot = Robot::load(s.robot).value();
+  const auto traj = plan_scenario(s, robot, "samples").value();
+  const auto names = robot.joint_names();
+  EXPECT_EQ(reference_over_limits(reference_peaks(traj, s, "samples"), scenario_limits(s, robot), names), "");
+  // the interpolant itself overshoots: held to its own peaks, amax and jmax would be passed
+  EXPECT_NE(reference_over_limits(reference_peaks(traj, s, "scurve"), scenario_limits(s, robot), names), "");
+  s.profile.vmax = {1.2};
+  const std::string over = reference_over_limits(reference_peaks(traj, s, "samples"), scenario_limits(s, robot), names);
+  EXPECT_NE(over.find("joint 0 (shoulder_pan_joint) velocity 1.5 > vmax 1.2"), std::string::npos) << over;
+  Summary m;
+  m.settling.settled = true;
+  const Verdict v = judge_run(m, s, over);
+  EXPECT_TRUE(v.reference_over_limits);
+  EXPECT_EQ(v.flags, (std::vector<std::string>{"reference_over_limits"}));
+  // a trapezoid's acceleration steps are jerk impulses: no finite peak to hold to jmax, and the
+  // check leaves jmax out for it; an S-curve at these limits keeps all three
+  s.profile.vmax = {1.5};
+  const auto trap = plan_scenario(s, robot, "trapezoidal").value();
+  EXPECT_EQ(reference_over_limits(reference_peaks(trap, s, "trapezoidal"), scenario_limits(s, robot), names), "");
+  const auto sc = plan_scenario(s, robot, "scurve").value();
+  EXPECT_EQ(reference_over_limits(reference_peaks(sc, s, "scurve"), scenario_limits(s, robot), names), "");
+}
+
 TEST(RunScenarioTest, TheMaxJerkObjectiveKeepsTheTimeAndLowersTheJerkBound) {
   // profile.jerk_objective: max re-times the via points at the integral optimum's execution
   // time for the least largest jerk control point (planners::optimize_bspline5_max_jerk)

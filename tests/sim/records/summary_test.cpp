@@ -305,11 +305,14 @@ TEST(SummaryJson, VerdictIsOptionalAndRoundTrips) {
                       0.01,
                       true,
                       "payload 0.5 kg believed, 1 kg carried",
-                      {"torque_saturated", "not_settled", "tracking_error", "model_mismatch"}};
+                      true,
+                      "joint 1 (b) velocity 1.62 > vmax 1.5",
+                      {"torque_saturated", "not_settled", "tracking_error", "model_mismatch", "reference_over_limits"}};
   const ordered_json j = to_json(s);
   EXPECT_EQ(keys(j["verdict"]),
             (std::vector<std::string>{"torque_saturated", "saturated_time", "saturated_fraction", "not_settled",
-                                      "tracking_error", "tool_error_bound", "model_mismatch", "mismatch", "flags"}));
+                                      "tracking_error", "tool_error_bound", "model_mismatch", "mismatch",
+                                      "reference_over_limits", "over_limits", "flags"}));
   auto back = parse_summary(summary_text(s));
   ASSERT_TRUE(back.ok()) << back.error().message;
   EXPECT_EQ(*back, s);

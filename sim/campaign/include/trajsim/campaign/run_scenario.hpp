@@ -148,8 +148,23 @@ struct RunOptions {
 /// The verdict on a completed run (summary.json "verdict"): torque saturation (any clipped
 /// command: its time and fraction of move + hold), not settled, the tool's tracking error over
 /// the move beyond s.tool_error_bound, and a controller model that is not the plant (the
-/// payload it believes against the one carried, or a payload change it is not told of).
-Verdict judge_run(const Summary& summary, const Scenario& s);
+/// payload it believes against the one carried, or a payload change it is not told of), and
+/// `over_limits` (reference_over_limits: "" when the reference keeps the limits).
+Verdict judge_run(const Summary& summary, const Scenario& s, const std::string& over_limits = "");
+
+/// The peaks the verdict holds a reference to, per joint: the trajectory's exact ones
+/// (Profile::peaks); for the samples profile the file's own velocities and accelerations where it
+/// gives them (the interpolant between samples overshoots a little: a quintic between 10 ms
+/// samples of a jerk-limited motion passes its amax by 0.23 % and its jerk by up to 1.7x) and no
+/// jerk; for a family that takes no jerk limit (trapezoidal, lspb, topp) no jerk.
+std::vector<planners::Peaks> reference_peaks(const planners::JointTrajectory& traj, const Scenario& s,
+                                             const std::string& family);
+
+/// Where peaks pass the limits by more than Verdict::kLimitTolerance (each joint's vmax, amax and
+/// jmax, where set; a zero peak is not checked), as "joint 1 (NAME) velocity 1.62 > vmax 1.5;
+/// ..."; "" when they keep them.
+std::string reference_over_limits(const std::vector<planners::Peaks>& peaks,
+                                  const std::vector<planners::Limits>& limits, const std::vector<std::string>& names);
 
 /// Runs the scenario with `profile` (empty: the scenario's own) and writes
 /// <out_dir>/run.h5 and <out_dir>/summary.json as one unit (commit_with_record: summary.json

@@ -200,15 +200,23 @@ struct DisturbanceSummary {
 /// "verdict": what is wrong with a run that completed. `ok` keeps its meaning (no numerical
 /// failure); these flags say whether the run did what was asked (run_scenario's judge_run).
 struct Verdict {
-  bool torque_saturated = false;   //!< an actuator command was clipped at some control update
-  double saturated_time = 0;       //!< [s], torque.saturated_time
-  double saturated_fraction = 0;   //!< saturated_time / (move + hold)
-  bool not_settled = false;        //!< the tool did not stay within the band by the hold's end
-  bool tracking_error = false;     //!< tracking.tool_max over tool_error_bound
-  double tool_error_bound = 0;     //!< [m], the scenario's `tool_error_bound`
-  bool model_mismatch = false;     //!< the controller's model is not the plant (see mismatch)
-  std::string mismatch;            //!< what differs, e.g. "payload 0.5 kg believed, 1 kg carried"; "" when none
+  bool torque_saturated = false;  //!< an actuator command was clipped at some control update
+  double saturated_time = 0;      //!< [s], torque.saturated_time
+  double saturated_fraction = 0;  //!< saturated_time / (move + hold)
+  bool not_settled = false;       //!< the tool did not stay within the band by the hold's end
+  bool tracking_error = false;    //!< tracking.tool_max over tool_error_bound
+  double tool_error_bound = 0;    //!< [m], the scenario's `tool_error_bound`
+  bool model_mismatch = false;    //!< the controller's model is not the plant (see mismatch)
+  std::string mismatch;           //!< what differs, e.g. "payload 0.5 kg believed, 1 kg carried"; "" when none
+  /// The reference passes one of the scenario's limits by more than kLimitTolerance (see
+  /// over_limits); a limit the profile's family does not take (jmax for the trapezoid, LSPB
+  /// and topp) is not checked. Absent from older summary.json files: read as false.
+  bool reference_over_limits = false;
+  std::string over_limits;         //!< e.g. "joint 1 (shoulder_lift_joint) velocity 1.62 > vmax 1.5"; "" when none
   std::vector<std::string> flags;  //!< the raised flags' names, in the order above
+  /// How far above a limit a reference may pass before reference_over_limits: relative, 1e-3
+  /// (topp's grid lets its acceleration pass amax by up to 7e-4 between grid points).
+  static constexpr double kLimitTolerance = 1e-3;
   bool operator==(const Verdict&) const = default;
 };
 
