@@ -436,8 +436,8 @@ namespace {
 
 // topp on the Omega path against TOPP-RA's own C++ library (tests/data/toppra/README.md: the
 // same path, model, payload and limits; both discretizations, three grids, the scenario's
-// limits and the torque-bound ones). Measured: equal to 5e-12 relative in every row (the
-// harness printed 12 digits). Asserted: 1e-9 (the issue asks 0.5 %). And plan_path's topp is the
+// limits and the torque-bound ones). Measured: equal to 1.3e-11 relative at worst (collocation,
+// 4000 intervals; the interpolation rows to 4.7e-13). Asserted: 1e-9 (the issue asks 0.5 %). And plan_path's topp is the
 // interpolation row of the default grid, passes the via points at the times it reports, keeps
 // within vmax and amax but between grid points (measured: 4.1e-5 above vmax, 7.1e-4 above amax;
 // asserted 1e-4 and 1e-3) and is faster than bspline5 at the same limits.
