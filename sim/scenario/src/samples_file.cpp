@@ -4,7 +4,13 @@
 #include <cmath>
 #include <system_error>
 
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+
 #include "trajsim/io/input_file.hpp"
+#include "trajsim/io/text.hpp"
+#include "yaml_reader.hpp"
 
 namespace trajsim::sim {
 namespace {
@@ -108,9 +114,129 @@ Result<SamplesFile> parse_samples_csv(std::string_view text, const std::string& 
   return out;
 }
 
+namespace {
+
+// time_from_start: {sec, nanosec} (ROS 2), {secs, nsecs} (ROS 1) or a number of seconds
+Err read_time(const YamlReader& r, const YAML::Node& n, const std::string& path, double& out) {
+  if (n.IsScalar()) return r.number(n, path, out);
+  const bool ros2 = n.IsMap() && n["sec"];
+  if (auto e = r.known_keys(n, path,
+                            ros2 ? std::initializer_list<const char*>{"sec", "nanosec"}
+                                 : std::initializer_list<const char*>{"secs", "nsecs"})) {
+    return e;
+  }
+  double sec = 0, nsec = 0;
+  const char* s = ros2 ? "sec" : "secs";
+  const char* ns = ros2 ? "nanosec" : "nsecs";
+  if (!n[s]) return r.error(n, path, std::string("missing ") + s);
+  if (auto e = r.number(n[s], path + "." + s, sec)) return e;
+  if (n[ns]) {
+    if (auto e = r.number(n[ns], path + "." + ns, nsec)) return e;
+  }
+  out = sec + nsec * 1e-9;
+  return std::nullopt;
+}
+
+Err read_joint_trajectory(const YamlReader& r, const YAML::Node& root, SamplesFile& out) {
+  if (auto e = r.known_keys(root, "", {"header", "joint_names", "points"})) return e;
+  if (!root["joint_names"]) return r.error(root, "joint_names", "missing (the joints, in the points' order)");
+  const YAML::Node names = root["joint_names"];
+  if (!names.IsSequence() || names.size() == 0) return r.error(names, "joint_names", "expected a list of names");
+  for (std::size_t j = 0; j < names.size(); ++j) {
+    std::string name;
+    if (auto e = r.text(names[j], "joint_names[" + std::to_string(j) + "]", name)) return e;
+    out.joints.push_back(name);
+  }
+  const std::size_t n = out.joints.size();
+  if (!root["points"]) return r.error(root, "points", "missing (the trajectory's points)");
+  const YAML::Node points = root["points"];
+  if (!points.IsSequence()) return r.error(points, "points", "expected a list of points");
+  if (points.size() > kMaxSamples) {
+    return r.error(points, "points", std::to_string(points.size()) + " points; at most " + std::to_string(kMaxSamples));
+  }
+  auto& st = out.samples.states;
+  double t0 = 0;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const std::string at = "points[" + std::to_string(k) + "]";
+    const YAML::Node p = points[k];
+    if (auto e = r.known_keys(p, at, {"positions", "velocities", "accelerations", "effort", "time_from_start"})) {
+      return e;
+    }
+    std::vector<double> row[3];
+    const char* keys[3] = {"positions", "velocities", "accelerations"};
+    for (int g = 0; g < 3; ++g) {
+      const YAML::Node v = p[keys[g]];
+      if (!v) {
+        if (g == 0) return r.error(p, at + ".positions", "missing");
+        continue;
+      }
+      if (!v.IsSequence()) return r.error(v, at + "." + keys[g], "expected a list of numbers");
+      for (std::size_t j = 0; j < v.size(); ++j) {
+        double x;
+        if (auto e = r.number(v[j], at + "." + keys[g] + "[" + std::to_string(j) + "]", x)) return e;
+        row[g].push_back(x);
+      }
+      if (!row[g].empty() && row[g].size() != n) {
+        return r.error(v, at + "." + keys[g],
+                       std::to_string(row[g].size()) + " values for " + std::to_string(n) + " joint_names");
+      }
+    }
+    if (row[0].empty()) return r.error(p, at + ".positions", "empty (one value per joint)");
+    for (int g = 1; g < 3; ++g) {
+      // given at every point or at none
+      const auto& rows = g == 1 ? st.v : st.a;
+      const bool before = k == 0 ? !row[g].empty() : !rows.empty();
+      if (row[g].empty() == before) {
+        return r.error(p, at + "." + keys[g],
+                       row[g].empty() ? "missing here, given at earlier points (give them at every point or none)"
+                                      : "given here, not at earlier points (give them at every point or none)");
+      }
+    }
+    if (!p["time_from_start"]) return r.error(p, at + ".time_from_start", "missing");
+    double t = 0;
+    if (auto e = read_time(r, p["time_from_start"], at + ".time_from_start", t)) return e;
+    if (k == 0) {
+      t0 = t;
+    } else if (!(t - t0 > out.samples.times.back())) {
+      return r.error(p["time_from_start"], at + ".time_from_start",
+                     format_number(t) + " s: times must increase strictly");
+    }
+    out.samples.times.push_back(t - t0);
+    st.q.push_back(row[0]);
+    if (!row[1].empty()) st.v.push_back(row[1]);
+    if (!row[2].empty()) st.a.push_back(row[2]);
+  }
+  if (out.samples.times.size() < 2) {
+    return r.error(points, "points",
+                   std::to_string(out.samples.times.size()) + " points; a trajectory needs at least 2");
+  }
+  if (!st.a.empty() && st.v.empty()) {
+    return r.error(points, "points", "accelerations without velocities (give both, or velocities alone)");
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+Result<SamplesFile> parse_joint_trajectory_yaml(const std::string& text, const std::string& source) {
+  const YamlReader r(source);
+  try {
+    const YAML::Node root = YAML::Load(text);
+    if (!root || root.IsNull()) return Error{source + ": empty trajectory"};
+    SamplesFile out;
+    if (auto e = read_joint_trajectory(r, root, out)) return *e;
+    return out;
+  } catch (const YAML::Exception& e) {
+    return Error{source + (e.mark.is_null() ? "" : ":" + std::to_string(e.mark.line + 1)) +
+                 ": malformed YAML: " + one_line(e.msg)};
+  }
+}
+
 Result<SamplesFile> load_samples_file(const std::string& path) {
   auto text = read_input_file(path, kMaxTableBytes, "trajectory file");
   if (!text) return text.error();
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext == ".yaml" || ext == ".yml") return parse_joint_trajectory_yaml(*text, path);
   return parse_samples_csv(*text, path);
 }
 

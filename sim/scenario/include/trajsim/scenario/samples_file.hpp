@@ -30,7 +30,20 @@ struct SamplesFile {
 /// rule ("traj.csv:7: column 3 (q:elbow): 'x' is not a number").
 Result<SamplesFile> parse_samples_csv(std::string_view text, const std::string& source);
 
-/// parse_samples_csv of a file (a regular file within 512 MiB); errors name the path.
+/// Parses a ROS JointTrajectory as YAML (trajectory_msgs/JointTrajectory, as `ros2 topic echo`
+/// or a saved message prints it; a `header` is ignored):
+///     joint_names: [J1, ..., Jn]
+///     points:
+///       - positions: [...]          # n values
+///         velocities: [...]         # n values, or [] (then at every point)
+///         accelerations: [...]      # likewise; given only with velocities
+///         time_from_start: {sec: 0, nanosec: 0}   # ROS 2; ROS 1's {secs, nsecs}; or seconds
+/// The same samples as a CSV's (times shifted to begin at 0, strictly increasing, 2 to
+/// kMaxSamples points); errors name the source, the line and the key path.
+Result<SamplesFile> parse_joint_trajectory_yaml(const std::string& text, const std::string& source);
+
+/// A trajectory file by its extension: .yaml or .yml a ROS JointTrajectory, anything else a
+/// CSV (a regular file within 512 MiB); errors name the path.
 Result<SamplesFile> load_samples_file(const std::string& path);
 
 }  // namespace trajsim::sim
