@@ -49,6 +49,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/trajsim/io/version.hpp
 if(TRAJSIM_BUILD_SIM OR TRAJSIM_FUZZ)
   find_package(yaml-cpp REQUIRED)
   trajsim_add_area(scenario SOURCES scenario.cpp sweep_plan.cpp cartesian_path.cpp glyph.cpp samples_file.cpp
+    joint_limits_file.cpp
     PUBLIC trajsim::io trajsim::planners Eigen3::Eigen PRIVATE yaml-cpp)
   trajsim_add_area(metrics SOURCES metrics.cpp measured_jerk.cpp path_deviation.cpp vibration.cpp
     PUBLIC trajsim::planners Eigen3::Eigen)

@@ -27,6 +27,7 @@ trajsim_sim_test(scenario sweep_plan_test LIBS trajsim::scenario LABEL unit)
 trajsim_sim_test(scenario cartesian_path_test LIBS trajsim::scenario LABEL unit)
 trajsim_sim_test(scenario glyph_test LIBS trajsim::scenario trajsim::metrics LABEL unit)
 trajsim_sim_test(scenario samples_file_test LIBS trajsim::scenario LABEL unit)
+trajsim_sim_test(scenario joint_limits_file_test LIBS trajsim::scenario LABEL unit)
 
 trajsim_sim_test(metrics metrics_test LIBS trajsim::metrics LABEL unit)
 trajsim_sim_test(metrics measured_jerk_test LIBS trajsim::metrics LABEL unit)

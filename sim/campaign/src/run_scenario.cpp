@@ -288,12 +288,29 @@ std::vector<planners::Limits> scenario_limits(const Scenario& s, const Robot& ro
   std::vector<planners::Limits> out(robot.dof());
   for (int i = 0; i < robot.dof(); ++i) {
     auto& l = out[i];
+    const auto file = s.profile.file_limits.find(robot.joints()[i].name);
+    const FileJointLimits* f = file != s.profile.file_limits.end() ? &file->second : nullptr;
     l.vmax = limit_at(s.profile.vmax, i);
+    if (!l.vmax && f != nullptr) l.vmax = f->vmax;
     if (!l.vmax && std::isfinite(robot.joints()[i].velocity_limit)) l.vmax = robot.joints()[i].velocity_limit;
     l.amax = limit_at(s.profile.amax, i);
+    if (!l.amax && f != nullptr) l.amax = f->amax;
     l.jmax = limit_at(s.profile.jmax, i);
+    if (!l.jmax && f != nullptr) l.jmax = f->jmax;
   }
   return out;
+}
+
+std::optional<Error> check_limits_file(const Scenario& s, const Robot& robot) {
+  const auto names = robot.joint_names();
+  for (const auto& [name, limits] : s.profile.file_limits) {
+    if (std::find(names.begin(), names.end(), name) != names.end()) continue;
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    return Error{where(s, "profile.limits_file") + ": profile.limits_file: " + s.profile.limits_file + ":" +
+                 std::to_string(limits.line) + ": joint '" + name + "' is not one of the robot's (" + list + ")"};
+  }
+  return std::nullopt;
 }
 
 std::vector<std::string> path_profiles() {
@@ -663,6 +680,7 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
     if (auto e = check_path_against_robot(s, *robot, lower, upper)) return *e;
   }
   if (auto e = check_against_robot(s, robot->dof(), lower, upper)) return *e;
+  if (auto e = check_limits_file(s, *robot)) return *e;
   // contacts (once the start and goal are checked): off where nothing can touch (the same
   // run, without mj_collision's work); with `self`, the links collide with each other,
   // adjacent ones excluded, and none may touch at the start or at the goal (the move would

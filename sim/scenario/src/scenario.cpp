@@ -124,7 +124,7 @@ Err read_samples(const YamlReader& r, const YAML::Node& root, const std::string&
 Err read_profile(const YamlReader& r, const YAML::Node& n, ProfileSpec& p) {
   if (auto e = r.known_keys(n, "profile",
                             {"type", "duration", "vmax", "amax", "jmax", "weight_time", "weight_jerk", "jerk_objective",
-                             "torque_fraction", "file", "shaper"})) {
+                             "torque_fraction", "file", "limits_file", "shaper"})) {
     return e;
   }
   if (present(n["shaper"])) {
@@ -687,6 +687,16 @@ Result<Scenario> read_scenario(const YamlReader& r, const YAML::Node& root, cons
   if (!present(root["profile"])) return r.error(root, "profile", "missing (at least `type:`)");
   if (auto e = read_profile(r, root["profile"], s.profile)) return *e;
   if (auto e = read_samples(r, root, base_dir, s)) return *e;
+  if (present(root["profile"]["limits_file"])) {
+    const YAML::Node& lf = root["profile"]["limits_file"];
+    std::string file;
+    if (auto e = r.text(lf, "profile.limits_file", file)) return *e;
+    const fs::path f(file);
+    s.profile.limits_file = (f.is_absolute() ? f : fs::path(base_dir) / f).lexically_normal().string();
+    auto limits = load_moveit_joint_limits(s.profile.limits_file);
+    if (!limits) return r.error(lf, "profile.limits_file", limits.error().message);
+    s.profile.file_limits = std::move(limits).value();
+  }
   if (s.cartesian && s.profile.duration) {
     return r.error(root["profile"]["duration"], "profile.duration",
                    "not used with `path:` (the bspline5 optimizer sets the via point times)");

@@ -555,6 +555,37 @@ TEST(RunScenarioTest, TheVerdictFlagsAReferenceOverTheLimits) {
   EXPECT_EQ(reference_over_limits(reference_peaks(sc, s, "scurve"), scenario_limits(s, robot), names), "");
 }
 
+// MoveIt's limits (profile.limits_file) fill in what the profile block leaves out, by joint
+// name; the block's own values win; a joint the robot lacks is an error naming the file's line
+TEST(RunScenarioTest, LimitsFromAMoveItFileFillWhatTheProfileLeavesOut) {
+  Scenario s = ur5_short();
+  const Robot robot = Robot::load(s.robot).value();
+  s.profile.vmax.clear();
+  s.profile.amax = {6.0, 6.0, 6.0, 6.0, 6.0, 6.0};
+  s.profile.jmax.clear();
+  s.profile.limits_file = "/cfg/joint_limits.yaml";
+  s.profile.file_limits["elbow_joint"] = FileJointLimits{2.0, 3.0, 40.0, 7};
+  s.profile.file_limits["wrist_1_joint"] = FileJointLimits{std::nullopt, 4.0, std::nullopt, 12};
+  const auto l = scenario_limits(s, robot);
+  EXPECT_EQ(l[2].vmax, 2.0);   // the file's
+  EXPECT_EQ(l[2].amax, 6.0);   // the block's, not the file's 3
+  EXPECT_EQ(l[2].jmax, 40.0);  // the file's
+  EXPECT_EQ(l[3].vmax, M_PI);  // neither: the model's velocity limit
+  EXPECT_FALSE(l[3].jmax);     // none anywhere
+  EXPECT_EQ(l[0].vmax, M_PI);  // a joint the file leaves out
+  EXPECT_FALSE(check_limits_file(s, robot));
+  s.profile.file_limits["elbow"] = FileJointLimits{1.0, std::nullopt, std::nullopt, 19};
+  auto e = check_limits_file(s, robot);
+  ASSERT_TRUE(e);
+  EXPECT_NE(e->message.find("profile.limits_file: /cfg/joint_limits.yaml:19: joint 'elbow' is not one of the robot's "
+                            "(shoulder_pan_joint, shoulder_lift_joint, elbow_joint,"),
+            std::string::npos)
+      << e->message;
+  auto run = run_scenario(s, "", temp_dir("limits_file_bad"));
+  ASSERT_FALSE(run);
+  EXPECT_NE(run.error().message.find("joint 'elbow' is not one of the robot's"), std::string::npos);
+}
+
 TEST(RunScenarioTest, TheMaxJerkObjectiveKeepsTheTimeAndLowersTheJerkBound) {
   // profile.jerk_objective: max re-times the via points at the integral optimum's execution
   // time for the least largest jerk control point (planners::optimize_bspline5_max_jerk)

@@ -166,7 +166,7 @@ TEST(ScenarioTest, ErrorsNameFileLineAndKeyPath) {
   EXPECT_EQ(
       error_of("robot: a.xml\nstart: [0]\ngoal: [1]\nprofile: {type: quintic, vmaxx: 1}\ncontroller: {kp: 1, kd: 1}\n"),
       "s.yaml:4: profile.vmaxx: unknown key (known here: type, duration, vmax, amax, jmax, weight_time, "
-      "weight_jerk, jerk_objective, torque_fraction, file, shaper)");
+      "weight_jerk, jerk_objective, torque_fraction, file, limits_file, shaper)");
   EXPECT_EQ(error_of(base + "timestep: fast\n"), "s.yaml:6: timestep: expected a number, got 'fast'");
   EXPECT_EQ(error_of(base + "timestep: 0\n"), "s.yaml:6: timestep: 0 must be positive");
   EXPECT_EQ(error_of(base + "hold: -1\n"), "s.yaml:6: hold: -1 must not be negative");

@@ -20,9 +20,14 @@
 
 namespace trajsim::sim {
 
-/// Per joint limits of the scenario's plan: the profile block's; a joint without
-/// vmax takes the robot's velocity limit (when the model states one).
+/// Per joint limits of the scenario's plan: the profile block's; a limit it does not give comes
+/// from profile.limits_file (MoveIt's joint_limits.yaml, by joint name) when that gives it; a
+/// joint still without vmax takes the robot's velocity limit (when the model states one).
 std::vector<planners::Limits> scenario_limits(const Scenario& s, const Robot& robot);
+
+/// Every joint profile.limits_file names is one of the robot's (a misspelt name would leave that
+/// joint's limits out unnoticed). The error names the file's line and the robot's joints.
+std::optional<Error> check_limits_file(const Scenario& s, const Robot& robot);
 
 /// The profiles of a path scenario (via-point families): cubic_spline, lspb, bspline5.
 std::vector<std::string> path_profiles();

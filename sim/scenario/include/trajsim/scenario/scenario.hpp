@@ -16,6 +16,7 @@
 #include "trajsim/planners/shaper.hpp"
 #include "trajsim/planners/stop.hpp"
 #include "trajsim/scenario/cartesian_path.hpp"
+#include "trajsim/scenario/joint_limits_file.hpp"
 #include "trajsim/scenario/samples_file.hpp"
 
 namespace trajsim::sim {
@@ -73,6 +74,11 @@ struct ProfileSpec {
   /// directory, and what it holds (samples_file.hpp); empty and unset otherwise.
   std::string file;
   std::optional<SamplesFile> samples;
+  /// `profile.limits_file`: a MoveIt joint_limits.yaml, resolved against the scenario's
+  /// directory, and its limits by joint name (joint_limits_file.hpp). A joint's limit from the
+  /// file applies where the profile's own vmax / amax / jmax is not given.
+  std::string limits_file;
+  std::map<std::string, FileJointLimits> file_limits;
   /// `shaper:` (a mapping, or a list of them for several modes: their shapers convolved).
   std::vector<ShaperSpec> shaper;
 };
