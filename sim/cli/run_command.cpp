@@ -100,6 +100,12 @@ int run_run(const RunOptions& o) {
                 op.weight_time, op.weight_jerk, s.planner->times.back(), op.iterations, op.solve_time,
                 op.status.c_str());
   }
+  if (s.reference && !s.reference->samples_file.empty()) {
+    std::printf("\n  reference: %d samples of %s, %s between; peak |qd| %s  |qdd| %s", s.reference->samples,
+                s.reference->samples_file.c_str(), s.reference->interpolation.c_str(),
+                list_text(s.reference->peak_velocity, 1, "%.3g").c_str(),
+                list_text(s.reference->peak_acceleration, 1, "%.3g").c_str());
+  }
   if (s.verdict) std::printf("\n  verdict: %s", verdict_text(*s.verdict, s).c_str());
   std::printf("\n  wall time %.3f s of simulation", report->wall_s);
   std::printf("\n  wrote %s/run.h5 and %s/summary.json\n", report->out_dir.c_str(), report->out_dir.c_str());

@@ -911,11 +911,26 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
     report.summary.disturbances->stop = stop;
   }
   {
-    // the reference against the limits
+    // the reference, and it against the limits
     const auto fam = parse_profile_name(profile);
+    const std::string family = fam ? fam->family : profile;
+    const auto peaks = reference_peaks(*traj, s, family);
+    ReferenceSummary& rf = report.summary.reference.emplace();
+    for (const auto& p : peaks) {
+      rf.peak_velocity.push_back(p.velocity);
+      rf.peak_acceleration.push_back(p.acceleration);
+      rf.peak_jerk.push_back(p.jerk);
+    }
+    if (family == kSamplesProfile && s.profile.samples) {
+      const auto& st = s.profile.samples->samples.states;
+      rf.samples_file = fs::path(s.profile.file).filename().string();  // where the run is made does not show
+      rf.samples = static_cast<int>(st.q.size());
+      rf.interpolation = !st.a.empty()   ? "quintic Hermite (q, qd, qdd)"
+                         : !st.v.empty() ? "cubic Hermite (q, qd)"
+                                         : "clamped cubic spline (q)";
+    }
     report.summary.verdict = judge_run(report.summary, s,
-                                       reference_over_limits(reference_peaks(*traj, s, fam ? fam->family : profile),
-                                                             scenario_limits(s, *robot), robot->joint_names()));
+                                       reference_over_limits(peaks, scenario_limits(s, *robot), robot->joint_names()));
   }
   // the pair: run.h5 complete, then summary.json naming its bytes and digest, renamed as one unit
   auto h5 = (*recorder)->close();

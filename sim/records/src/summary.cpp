@@ -278,6 +278,17 @@ Result<Summary> read_summary(const J& j) {
     m.reference_rms_deviation = r.number(pa, "path", "reference_rms_deviation");
     s.path = m;
   }
+  if (j.is_object() && j.contains("reference")) {
+    const J& rf = r.group(j, "reference");
+    ReferenceSummary x;
+    x.peak_velocity = r.numbers(rf, "reference", "peak_velocity");
+    x.peak_acceleration = r.numbers(rf, "reference", "peak_acceleration");
+    x.peak_jerk = r.numbers(rf, "reference", "peak_jerk");
+    x.samples_file = r.text(rf, "reference", "samples_file");
+    x.samples = static_cast<int>(r.number(rf, "reference", "samples"));
+    x.interpolation = r.text(rf, "reference", "interpolation");
+    s.reference = std::move(x);
+  }
   if (j.is_object() && j.contains("shaper")) {
     const J& sh = r.group(j, "shaper");
     ShaperSummary x;
@@ -713,6 +724,15 @@ ordered_json to_json(const Summary& s) {
     vb["amplitude"] = number(s.vibration->amplitude);
     vb["amplitude_end"] = number(s.vibration->amplitude_end);
     vb["decay_rate"] = number(s.vibration->decay_rate);
+  }
+  if (s.reference) {
+    ordered_json& rf = j["reference"];
+    rf["peak_velocity"] = numbers(s.reference->peak_velocity);
+    rf["peak_acceleration"] = numbers(s.reference->peak_acceleration);
+    rf["peak_jerk"] = numbers(s.reference->peak_jerk);
+    rf["samples_file"] = s.reference->samples_file;
+    rf["samples"] = s.reference->samples;
+    rf["interpolation"] = s.reference->interpolation;
   }
   if (s.verdict) {
     ordered_json& vd = j["verdict"];

@@ -347,6 +347,21 @@ TEST(SummaryJson, ShaperIsOptionalAndRoundTrips) {
   EXPECT_EQ(parse_error(bad), "shaper.duration: missing");
 }
 
+TEST(SummaryJson, ReferenceIsOptionalAndRoundTrips) {
+  Summary s = sample_summary();
+  EXPECT_FALSE(to_json(s).contains("reference"));
+  s.reference = ReferenceSummary{{1.5, 0.75}, {6.0, 3.6}, {0.0, 0.0}, "traj.csv", 103, "quintic Hermite (q, qd, qdd)"};
+  const ordered_json j = to_json(s);
+  EXPECT_EQ(keys(j["reference"]), (std::vector<std::string>{"peak_velocity", "peak_acceleration", "peak_jerk",
+                                                            "samples_file", "samples", "interpolation"}));
+  auto back = parse_summary(summary_text(s));
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(*back, s);
+  json bad = as_json(s);
+  bad["reference"].erase("peak_jerk");
+  EXPECT_EQ(parse_error(bad), "reference.peak_jerk: missing");
+}
+
 // record: the pair's binding (#16 class 3), written last, optional when reading; its byte
 // count a whole number, and text that is not UTF-8 elsewhere in the summary never throws
 TEST(SummaryJson, RecordIsLastOptionalAndRoundTrips) {

@@ -131,6 +131,21 @@ struct ShaperSummary {
   bool operator==(const ShaperSummary&) const = default;
 };
 
+/// reference: what the controller was asked to follow, and the peaks the verdict held to the
+/// limits (run_scenario's reference_peaks), per joint.
+struct ReferenceSummary {
+  std::vector<double> peak_velocity;      //!< [rad/s] or [m/s]
+  std::vector<double> peak_acceleration;  //!< [rad/s^2] or [m/s^2]
+  std::vector<double> peak_jerk;          //!< [rad/s^3] or [m/s^3]; 0 where not held to a limit
+  std::string samples_file;               //!< the samples profile's trajectory file; "" otherwise
+  int samples = 0;                        //!< its samples (0 otherwise)
+  /// between them: "quintic Hermite (q, qd, qdd)", "cubic Hermite (q, qd)", "clamped cubic
+  /// spline (q)"; "" otherwise
+  std::string interpolation;
+
+  bool operator==(const ReferenceSummary&) const = default;
+};
+
 struct PlannerSummary {
   std::vector<double> times;  //!< via point times [s], from 0
   double execution_time = 0;  //!< the move duration [s]
@@ -258,6 +273,8 @@ struct Summary {
   std::optional<DisturbanceSummary> disturbances;
   /// "vibration": null when the hold window has no ringing (or absent: older summaries)
   std::optional<VibrationSummary> vibration;
+  /// "reference": run_scenario always writes it; optional when reading (older summaries).
+  std::optional<ReferenceSummary> reference;
   /// "verdict": run_scenario always writes it; optional when reading (older summaries).
   std::optional<Verdict> verdict;
   /// "record": run_scenario always writes it; optional when reading (older summaries, and
