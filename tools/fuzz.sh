@@ -23,7 +23,7 @@ for target in $targets; do
   corpus=$work/corpus/$target
   mkdir -p "$corpus"
   case $target in
-    fuzz_scenario) find scenarios tests/data/bad -name '*.yaml' -exec cp -n {} "$corpus"/ \; ;;
+    fuzz_scenario) find scenarios tests/data/bad -name '*.yaml' -exec cp -n {} "$corpus"/ \; && cp -n scenarios/trajectories/*.csv "$corpus"/ ;;
     fuzz_planners) python3 fuzz/seed_planners.py "$corpus" ;;
     fuzz_topp) python3 fuzz/seed_topp.py "$corpus" ;;
     fuzz_sweep) cp -n scenarios/sweeps/*.yaml "$corpus"/ ;;
