@@ -22,6 +22,7 @@
 #include <cstring>
 #include <initializer_list>
 
+#include "fuzz_bytes.hpp"
 #include "trajsim/planners/planner.hpp"
 #include "trajsim/planners/profile.hpp"
 
@@ -29,23 +30,7 @@ namespace {
 
 using namespace trajsim::planners;
 
-class Bytes {
- public:
-  Bytes(const uint8_t* data, size_t size) : data_(data), size_(size) {}
-  uint8_t byte() { return pos_ < size_ ? data_[pos_++] : 0; }
-  double number() {
-    double x = 0;
-    if (pos_ + sizeof x <= size_) {
-      std::memcpy(&x, data_ + pos_, sizeof x);
-      pos_ += sizeof x;
-    }
-    return x;
-  }
-
- private:
-  const uint8_t* data_;
-  size_t size_, pos_ = 0;
-};
+using trajsim::fuzz::Bytes;
 
 [[noreturn]] void violated(const char* what, Family f, const AxisRequest& r, double got, double want) {
   std::fprintf(stderr,

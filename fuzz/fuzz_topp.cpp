@@ -20,6 +20,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "fuzz_bytes.hpp"
 #include "trajsim/planners/topp.hpp"
 #include "trajsim/planners/via_points.hpp"
 
@@ -27,23 +28,7 @@ namespace {
 
 using namespace trajsim::planners;
 
-class Bytes {
- public:
-  Bytes(const uint8_t* data, size_t size) : data_(data), size_(size) {}
-  uint8_t byte() { return pos_ < size_ ? data_[pos_++] : 0; }
-  double number() {
-    double x = 0;
-    if (pos_ + sizeof x <= size_) {
-      std::memcpy(&x, data_ + pos_, sizeof x);
-      pos_ += sizeof x;
-    }
-    return x;
-  }
-
- private:
-  const uint8_t* data_;
-  size_t size_, pos_ = 0;
-};
+using trajsim::fuzz::Bytes;
 
 [[noreturn]] void violated(const char* what, double got, double want) {
   std::fprintf(stderr, "plan_topp: %s: got %.17g want %.17g\n", what, got, want);

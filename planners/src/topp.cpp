@@ -45,6 +45,10 @@ namespace trajsim::planners {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// the shortest path segment, relative to the path's length, a plan takes
+constexpr double kShortestSegment = 1e-12;
+// the largest position magnitude a path may have (the point-to-point planners' range)
+constexpr double kLargestPosition = 1e15;
 
 // alpha u + gamma x <= beta
 struct HalfPlane {
@@ -174,8 +178,23 @@ std::optional<Error> check_inputs(const JointTrajectory& path, const ToppLimits&
   }
   for (std::size_t j = 0; j < n; ++j) {
     for (const Segment& seg : path.axis(j).segments()) {
+      // a segment too short beside the path has no meaning in doubles (its cubic's coefficients
+      // grow as the inverse cube of its length: 1e305 for via points 1e-154 s apart)
+      if (!(seg.duration >= kShortestSegment * path.duration())) {
+        return Error{"path: joint " + std::to_string(j) + ": a segment of " + format_number(seg.duration) +
+                     " at s = " + format_number(seg.start) + " on a path of " + format_number(path.duration()) +
+                     " (shorter than " + format_number(kShortestSegment) + " of it: via points too close in time)"};
+      }
       if (!std::all_of(seg.c.begin(), seg.c.end(), [](double c) { return std::isfinite(c); })) {
         return Error{"path: joint " + std::to_string(j) + ": a segment's coefficients are not finite"};
+      }
+      // the point-to-point planners' range of positions (request.hpp's validation)
+      for (const double at : {0.0, seg.duration}) {
+        const double q = seg.eval(at).q;
+        if (!(std::abs(q) <= kLargestPosition)) {
+          return invalid("path: joint " + std::to_string(j) + " position at s = " + format_number(seg.start + at), q,
+                         "beyond +-1e15 (the range every planner takes)");
+        }
       }
       if (degree_of(seg.c) > 3) {
         return Error{"path: joint " + std::to_string(j) + ": a segment of degree " + std::to_string(degree_of(seg.c)) +
@@ -371,7 +390,11 @@ Result<ToppPlan> plan_topp(const JointTrajectory& path, const ToppLimits& limits
           piece.duration = 2 * (b - a) / (sda + sdb);
           start += piece.duration;
           piece.c = compose(seg.c, 3, a - seg.start, sda, u / 2);
-          if (!std::all_of(piece.c.begin(), piece.c.end(), [](double c) { return std::isfinite(c); })) {
+          const State s0 = piece.eval(0), s1 = piece.eval(piece.duration);
+          const bool finite = std::all_of(piece.c.begin(), piece.c.end(), [](double c) { return std::isfinite(c); }) &&
+                              std::isfinite(s0.v) && std::isfinite(s0.a) && std::isfinite(s1.q) &&
+                              std::isfinite(s1.v) && std::isfinite(s1.a);
+          if (!finite) {
             return Error{"path: joint " + std::to_string(j) + " at " + at_s(a) +
                          ": its motion overflows (a path segment of length " + format_number(seg.duration) +
                          " with coefficients up to " +

@@ -317,6 +317,19 @@ TEST(ToppErrors, NameTheFieldAndTheValue) {
   EXPECT_EQ(e({{kInf, kInf}, {kInf, kInf}, {}}),
             "no limit bounds the path speed at s = 0.999 (give finite vmax, amax or torque limits for the joints "
             "that move)");
+  // via points 1e-154 s apart (found by fuzz/fuzz_topp.cpp: coefficients of 1e305)
+  ViaPoints close{{0.0, 1e-154, 0.5}, {{0.0}, {1e-154}, {1.0}}};
+  auto tiny = plan_topp(plan_cubic_spline(close).value(), {{1.0}, {1.0}, {}});
+  ASSERT_FALSE(tiny);
+  EXPECT_EQ(tiny.error().message,
+            "path: joint 0: a segment of 1e-154 at s = 0 on a path of 0.5 (shorter than 1e-12 of it: via points too "
+            "close in time)");
+  // positions beyond what every planner takes (found by fuzz/fuzz_topp.cpp: 1e308 overflows)
+  ViaPoints far{{0.0, 1.0}, {{0.0}, {-4.5e307}}};
+  auto huge = plan_topp(plan_cubic_spline(far).value(), {{1.0}, {1.0}, {}});
+  ASSERT_FALSE(huge);
+  EXPECT_NE(huge.error().message.find("beyond +-1e15 (the range every planner takes)"), std::string::npos)
+      << huge.error().message;
   SyntheticDynamics dyn;
   dyn.M = {1, 1};
   dyn.g = {0.5, 3.0};

@@ -49,17 +49,13 @@ Err read_limits(const YamlReader& r, const YAML::Node& root, std::map<std::strin
 
 Result<std::map<std::string, FileJointLimits>> parse_moveit_joint_limits(const std::string& text,
                                                                          const std::string& source) {
-  const YamlReader r(source);
-  try {
-    const YAML::Node root = YAML::Load(text);
-    if (!root || root.IsNull()) return Error{source + ": empty joint limits file"};
-    std::map<std::string, FileJointLimits> out;
-    if (auto e = read_limits(r, root, out)) return *e;
-    return out;
-  } catch (const YAML::Exception& e) {
-    return Error{source + (e.mark.is_null() ? "" : ":" + std::to_string(e.mark.line + 1)) +
-                 ": malformed YAML: " + one_line(e.msg)};
-  }
+  using Limits = std::map<std::string, FileJointLimits>;
+  return parse_yaml<Limits>(text, source, "joint limits file",
+                            [](const YamlReader& r, const YAML::Node& root) -> Result<Limits> {
+                              Limits out;
+                              if (auto e = read_limits(r, root, out)) return *e;
+                              return out;
+                            });
 }
 
 Result<std::map<std::string, FileJointLimits>> load_moveit_joint_limits(const std::string& path) {

@@ -219,17 +219,12 @@ Err read_joint_trajectory(const YamlReader& r, const YAML::Node& root, SamplesFi
 }  // namespace
 
 Result<SamplesFile> parse_joint_trajectory_yaml(const std::string& text, const std::string& source) {
-  const YamlReader r(source);
-  try {
-    const YAML::Node root = YAML::Load(text);
-    if (!root || root.IsNull()) return Error{source + ": empty trajectory"};
-    SamplesFile out;
-    if (auto e = read_joint_trajectory(r, root, out)) return *e;
-    return out;
-  } catch (const YAML::Exception& e) {
-    return Error{source + (e.mark.is_null() ? "" : ":" + std::to_string(e.mark.line + 1)) +
-                 ": malformed YAML: " + one_line(e.msg)};
-  }
+  return parse_yaml<SamplesFile>(text, source, "trajectory",
+                                 [](const YamlReader& r, const YAML::Node& root) -> Result<SamplesFile> {
+                                   SamplesFile out;
+                                   if (auto e = read_joint_trajectory(r, root, out)) return *e;
+                                   return out;
+                                 });
 }
 
 Result<SamplesFile> load_samples_file(const std::string& path) {

@@ -855,16 +855,9 @@ std::string controller_names(std::string_view separator) {
 }
 
 Result<Scenario> parse_scenario(const std::string& text, const std::string& source, const std::string& base_dir) {
-  const YamlReader r(source);
-  try {
-    const YAML::Node root = YAML::Load(text);
-    if (!root || root.IsNull()) return Error{source + ": empty scenario"};
+  return parse_yaml<Scenario>(text, source, "scenario", [&](const YamlReader& r, const YAML::Node& root) {
     return read_scenario(r, root, text, source, base_dir);
-  } catch (const YAML::Exception& e) {
-    // a parse error, or a node of a shape no check above foresaw (found by fuzz/fuzz_scenario.cpp)
-    return Error{source + (e.mark.is_null() ? "" : ":" + std::to_string(e.mark.line + 1)) +
-                 ": malformed YAML: " + one_line(e.msg)};
-  }
+  });
 }
 
 Result<Scenario> load_scenario(const std::string& path) {

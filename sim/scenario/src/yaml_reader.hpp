@@ -126,4 +126,21 @@ class YamlReader {
 
 inline bool present(const YAML::Node& n) { return n && !n.IsNull(); }
 
+/// YAML::Load of `text` and `read(reader, root)` on it (a Result<T>): an empty document is
+/// "SOURCE: empty WHAT"; a parse error, or a node of a shape no check of `read` foresaw (found
+/// by fuzz/fuzz_scenario.cpp), is "SOURCE:LINE: malformed YAML: ...". The one YAML entry of
+/// every file the scenario area reads.
+template <class T, class Read>
+Result<T> parse_yaml(const std::string& text, const std::string& source, const char* what, Read read) {
+  const YamlReader r(source);
+  try {
+    const YAML::Node root = YAML::Load(text);
+    if (!root || root.IsNull()) return Error{source + ": empty " + what};
+    return read(r, root);
+  } catch (const YAML::Exception& e) {
+    return Error{source + (e.mark.is_null() ? "" : ":" + std::to_string(e.mark.line + 1)) +
+                 ": malformed YAML: " + one_line(e.msg)};
+  }
+}
+
 }  // namespace trajsim::sim

@@ -82,7 +82,8 @@ struct ToppPlan {
 /// grid point (the x from which the end can still be reached within the constraints), each an
 /// exact two-variable linear program; forward, the greatest path acceleration that stays in
 /// the next controllable set. Errors name the field, or the path point where no motion is
-/// feasible (e.g. a torque limit below the gravity load at rest).
+/// feasible (e.g. a torque limit below the gravity load at rest); a path segment shorter than
+/// 1e-12 of the path (via points too close in time to mean anything in doubles) is refused.
 Result<ToppPlan> plan_topp(const JointTrajectory& path, const ToppLimits& limits, const ToppOptions& options = {});
 
 }  // namespace trajsim::planners
