@@ -128,8 +128,8 @@ inline bool present(const YAML::Node& n) { return n && !n.IsNull(); }
 
 /// YAML::Load of `text` and `read(reader, root)` on it (a Result<T>): an empty document is
 /// "SOURCE: empty WHAT"; a parse error, or a node of a shape no check of `read` foresaw (found
-/// by fuzz/fuzz_scenario.cpp), is "SOURCE:LINE: malformed YAML: ...". The one YAML entry of
-/// every file the scenario area reads.
+/// by fuzz/fuzz_scenario.cpp), is "SOURCE:LINE: malformed YAML: ...". The entry of the
+/// scenario, ROS trajectory and MoveIt joint-limits readers.
 template <class T, class Read>
 Result<T> parse_yaml(const std::string& text, const std::string& source, const char* what, Read read) {
   const YamlReader r(source);
