@@ -35,14 +35,6 @@ using trajsim::fuzz::Bytes;
   std::abort();
 }
 
-// the path's state at s (the segment holding it; the last one at its own end)
-State path_at(const Profile& p, double s) {
-  const auto& segs = p.segments();
-  std::size_t k = 0;
-  while (k + 1 < segs.size() && segs[k + 1].start <= s) ++k;
-  return segs[k].eval(s - segs[k].start);
-}
-
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -93,7 +85,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       terms += std::abs(c) * h;
       h *= last.duration;
     }
-    const double want = path_at(path->axis(j), path->duration()).q;
+    const double want = path_state(path->axis(j), path->duration()).q;
     if (std::abs(end[j].q - want) > 1e-12 * terms + 1e-9 * std::max(1.0, scale)) {
       violated("the end position", end[j].q, want);
     }
@@ -102,7 +94,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     for (int side = 0; side < (scheme == ToppDiscretization::interpolation ? 2 : 1); ++side) {
       const double s = p.s[i + side], x = p.x[i + side];
       for (std::size_t j = 0; j < joints; ++j) {
-        const State st = path_at(path->axis(j), s);
+        const State st = path_state(path->axis(j), s);
         const double v = std::abs(st.v) * std::sqrt(x), a = std::abs(st.v * p.u[i] + st.a * x);
         // the limits, to 1e-6 relative, and to rounding of the terms summed
         if (v > lim.vmax[j] * (1 + 1e-6)) violated("vmax at a grid point", v, lim.vmax[j]);

@@ -61,8 +61,7 @@ struct PointRows {
   double xmax = kInf;           // velocity bound on x (min_j vmax_j^2 / q'_j^2)
 };
 
-// the state of joint j's path at s: q, q' (in .v), q'' (in .a), from the segment holding s (the
-// last one also at its end: Profile::at would give the held state there)
+// path_state along increasing s, the segment search resumed where it stopped
 struct PathCursor {
   const Profile* profile;
   std::size_t k = 0;
@@ -241,6 +240,13 @@ double speed_within(double s0, double s1, double x0, double x1, double u, double
 }
 
 }  // namespace
+
+State path_state(const Profile& axis, double s) {
+  const auto& segs = axis.segments();
+  std::size_t k = 0;
+  while (k + 1 < segs.size() && segs[k + 1].start <= s) ++k;
+  return segs[k].eval(s - segs[k].start);
+}
 
 double ToppPlan::time_at(double at) const {
   if (!(at > s.front())) return 0.0;

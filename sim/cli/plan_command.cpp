@@ -62,10 +62,7 @@ std::vector<double> topp_torque_use(const planners::ToppPlan& plan, const JointT
   std::vector<double> q(n), dq(n), ddq(n), a(n), b(n), c(n), use(n, 0.0);
   for (std::size_t i = 0; i < plan.s.size(); ++i) {
     for (std::size_t j = 0; j < n; ++j) {
-      const auto& segs = path.axis(j).segments();
-      std::size_t k = 0;
-      while (k + 1 < segs.size() && segs[k + 1].start <= plan.s[i]) ++k;
-      const auto st = segs[k].eval(plan.s[i] - segs[k].start);
+      const auto st = planners::path_state(path.axis(j), plan.s[i]);
       q[j] = st.q;
       dq[j] = st.v;
       ddq[j] = st.a;
@@ -202,8 +199,7 @@ Result<JointTrajectory> plan_topp_via(const planners::ViaPoints& via, const Plan
                                    robot ? robot->dynamics.get() : nullptr});
   if (!plan) return plan.error();
   if (robot && torque_use != nullptr) {
-    std::vector<double> effort = robot->effort;
-    *torque_use = topp_torque_use(*plan, *path, *robot->dynamics, effort);
+    *torque_use = topp_torque_use(*plan, *path, *robot->dynamics, robot->effort);
   }
   return std::move(plan->trajectory);
 }

@@ -132,12 +132,8 @@ TorqueUse torque_use(RobotPathDynamics& dyn, const planners::JointTrajectory& pa
   for (std::size_t i = 0; i < N; ++i) {
     for (int end = 0; end < 2; ++end) {
       const double s = p.s[i + end], x = p.x[i + end];
-      // the path's state at s from the segment holding it (the last one at its own end)
       for (std::size_t j = 0; j < n; ++j) {
-        const auto& segs = path.axis(j).segments();
-        std::size_t k = 0;
-        while (k + 1 < segs.size() && segs[k + 1].start <= s) ++k;
-        const auto st = segs[k].eval(s - segs[k].start);
+        const auto st = planners::path_state(path.axis(j), s);
         q[j] = st.q;
         qd[j] = st.v * std::sqrt(x);
         qdd[j] = st.v * p.u[i] + st.a * x;

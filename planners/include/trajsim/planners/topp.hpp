@@ -76,6 +76,10 @@ struct ToppPlan {
   double time_at(double s) const;
 };
 
+/// One joint of a path at its parameter s: q, q' = dq/ds (in .v), q'' (in .a), from the
+/// segment holding s, the last one also at its end (where Profile::at gives the held state).
+State path_state(const Profile& axis, double s);
+
 /// The time-optimal parameterization of `path` (a joint trajectory whose time is the path
 /// parameter s: e.g. a cubic spline through via points) within `limits`, starting and ending
 /// at rest. TOPP-RA (Pham & Pham, IEEE T-RO 34(3), 2018): backward, the controllable set of each
