@@ -169,4 +169,37 @@ BENCHMARK(topp_omega)
     ->ArgNames({"grid", "torque"})
     ->Unit(benchmark::kMillisecond);
 
+// The bspline5 optimizer's growth with the via-point count (#18 item 4): the Omega of
+// scenarios/omega_ur5.yaml resampled (its arc and line spacing divided by the same factor, the
+// glyph and the IK unchanged) to about Arg via points, its limits (vmax 1, amax 4, jmax 30) and
+// weights (1, 1e-3). Counters: the via points, SLSQP evaluations and the optimum's objective.
+void bspline5_scaling(benchmark::State& state) {
+  auto spec = sim::load_scenario(model_path("scenarios/omega_ur5.yaml")).value().path_spec;
+  const double target = static_cast<double>(state.range(0));
+  // 33 points at the shipped spacing; the count grows about linearly with 1 / spacing
+  const double factor = (target - 1) / 32;
+  spec.omega->arc_spacing /= factor;
+  spec.omega->line_spacing /= factor;
+  const auto path = sim::resolve_path(spec, "omega").value();
+  std::vector<planners::Limits> limits(6, planners::Limits{1.0, 4.0, 30.0});
+  planners::BSpline5OptimizerOptions options;
+  options.method = state.range(1) ? planners::BSpline5Method::slsqp : planners::BSpline5Method::interior_point;
+  int evaluations = 0;
+  double objective = 0;
+  for (auto _ : state) {
+    const auto opt = planners::optimize_bspline5(path.joints, limits, {1.0, 1e-3}, options).value();
+    evaluations = opt.iterations;
+    objective = opt.objective;
+    benchmark::DoNotOptimize(objective);
+  }
+  state.counters["points"] = static_cast<double>(path.joints.size());
+  state.counters["evaluations"] = evaluations;
+  state.counters["objective"] = objective;
+  if (std::getenv("TRAJSIM_PRINT_OBJ")) std::fprintf(stderr, "objective %.12f\n", objective);
+}
+BENCHMARK(bspline5_scaling)
+    ->ArgsProduct({{10, 20, 25, 33, 100, 300}, {0, 1}})
+    ->ArgNames({"points", "slsqp"})
+    ->Unit(benchmark::kMillisecond);
+
 BENCHMARK_MAIN();

@@ -1,5 +1,8 @@
-# trajsim::planners — motion profiles and kinematics; Eigen (+ NLopt for the B-spline optimizer), no MuJoCo.
+# trajsim::planners — motion profiles and kinematics; Eigen (+ NLopt and IPOPT for the B-spline optimizer), no MuJoCo.
 find_package(NLopt 2.4 REQUIRED)
+# IPOPT (with MUMPS): the B-spline optimizer's sparse interior-point solve
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 add_library(trajsim_planners
   src/result.cpp
   src/request.cpp
@@ -15,6 +18,7 @@ add_library(trajsim_planners
   src/ur5_ik.cpp
   src/bspline5.cpp
   src/bspline5_optimizer.cpp
+  src/bspline5_lifted.cpp
   src/shaper.cpp
   src/stop.cpp
   src/topp.cpp
@@ -34,8 +38,8 @@ set_target_properties(trajsim_planners PROPERTIES EXPORT_NAME planners OUTPUT_NA
 target_include_directories(trajsim_planners PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-# NLopt is private, but this is a static library: a consumer's link gets $<LINK_ONLY:NLopt::nlopt>
-target_link_libraries(trajsim_planners PUBLIC Eigen3::Eigen PRIVATE NLopt::nlopt)
+# NLopt and IPOPT are private, but this is a static library: a consumer's link gets them as $<LINK_ONLY:...>
+target_link_libraries(trajsim_planners PUBLIC Eigen3::Eigen PRIVATE NLopt::nlopt PkgConfig::IPOPT)
 # public headers use C++20 (std::span in kinematics.hpp)
 target_compile_features(trajsim_planners PUBLIC cxx_std_20)
 # Eigen parsed once for the library's sources, not once per file

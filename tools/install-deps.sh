@@ -8,7 +8,8 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libeigen3-dev            # planners: linear algebra
-  libnlopt-cxx-dev         # planners: the B-spline time/jerk optimizer
+  libnlopt-cxx-dev         # planners: the B-spline time/jerk optimizer (SLSQP)
+  coinor-libipopt-dev      # planners: the same, interior point (IPOPT with MUMPS)
   libmujoco-dev            # sim: physics (2.2.2 on Debian 12)
   liburdfdom-dev           # sim: URDF import
   libassimp-dev            # sim: mesh conversion for the URDF importer

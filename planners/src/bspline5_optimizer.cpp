@@ -11,6 +11,7 @@
 #include <string>
 
 #include "bspline5_internal.hpp"
+#include "bspline5_lifted.hpp"
 
 namespace trajsim::planners {
 namespace {
@@ -27,6 +28,9 @@ constexpr double kFdStep = 6e-6;
 constexpr int kMaxScalings = 60;
 // SLSQP runs at most (the first and its restarts)
 constexpr int kMaxRuns = 8;
+// SLSQP's limit: it took 4 s at 97 intervals and 153 s at 299 (O(n^3) per iteration, iterations
+// growing with n); as the interior point's fallback too
+constexpr std::size_t kMaxSlsqpIntervals = 200;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -214,7 +218,7 @@ Result<Problem> make_problem(const std::vector<std::vector<double>>& points, con
   if (points.size() < 2) return Error{"points: at least two via points (start and end) are required"};
   if (points.size() > kMaxOptimizedViaPoints) {
     return Error{"points: " + std::to_string(points.size()) + " via points; the bspline5 optimizer takes at most " +
-                 std::to_string(kMaxOptimizedViaPoints) + " (its work grows as the cube of the count)"};
+                 std::to_string(kMaxOptimizedViaPoints) + " (a bound on its time and memory)"};
   }
   const size_t joints = points[0].size();
   if (joints == 0) return Error{"points: via points have no joints"};
@@ -348,6 +352,36 @@ Result<BSpline5Optimum> optimize_bspline5(const std::vector<std::vector<double>>
   if (!start)
     return Error{"ends: no uniform time scaling of the via points meets the limits with these end derivatives"};
   const std::vector<double> h0 = *start;
+
+  const bool interior_point = options.method == BSpline5Method::interior_point ||
+                              (options.method == BSpline5Method::automatic && n >= kInteriorPointIntervals);
+  if (interior_point) {
+    // IPOPT on the lifted problem; its result is re-solved as the spline itself and checked
+    // against the limits like any other point (it keeps the lifted equalities to 1e-10)
+    const detail::LiftedSolution lifted = detail::solve_lifted({p.points, p.start, p.end, p.limit, p.weights, lower},
+                                                               h0, options.relative_tolerance * 1e-2,
+                                                               options.max_evaluations);
+    solves += 1;
+    const Evaluation at_start = evaluate(p, h0, solves);
+    const Evaluation found = evaluate(p, lifted.h, solves);
+    const bool usable = found.worst <= kFeasibleTol && found.objective <= at_start.objective;
+    const auto report = [&](const std::vector<double>& h, const std::string& status) {
+      auto out = make_optimum(p, h, solves, lifted.iterations, status, clock_start);
+      out.objective = weights.time * out.execution_time;
+      for (double v : out.jerk_integral) out.objective += weights.jerk * v;
+      return out;
+    };
+    if (lifted.solved && usable) return report(lifted.h, "IPOPT: " + lifted.status);
+    // too large for SLSQP to take over: the better feasible point of the two
+    if (n >= kMaxSlsqpIntervals) {
+      return usable ? report(lifted.h, "IPOPT: " + lifted.status)
+                    : report(h0, "IPOPT: " + lifted.status + "; the feasible start returned");
+    }
+    // not solved, or not feasible once re-solved: SLSQP from the start, as with method slsqp
+  } else if (n >= kMaxSlsqpIntervals) {
+    return Error{"method: slsqp takes fewer than " + std::to_string(kMaxSlsqpIntervals) + " intervals (" +
+                 std::to_string(n) + " given; its work grows as their cube): use interior_point or automatic"};
+  }
 
   // SLSQP runs on x = h / h_start, restarted from its result while that still improves
   // the objective: with finite-difference gradients its quasi-Newton model can stall in a
@@ -528,6 +562,11 @@ Result<BSpline5Optimum> optimize_bspline5_max_jerk(const std::vector<std::vector
     return invalid("execution_time", execution_time, "must be a positive finite number");
   }
   const size_t n = p.intervals();
+  if (n >= kMaxSlsqpIntervals) {
+    return Error{"points: " + std::to_string(points.size()) +
+                 " via points; the max-jerk optimizer (SLSQP) takes at most " + std::to_string(kMaxSlsqpIntervals) +
+                 " (its work grows as the cube of the count)"};
+  }
   const std::vector<double> lower = lower_bounds(p, options.min_interval);
   // the start: the least-time intervals (optimize_bspline5 without a jerk weight) stretched
   // onto T, which shrinks every derivative's control points, so the limits still hold; or the

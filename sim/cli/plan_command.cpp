@@ -241,9 +241,9 @@ Result<JointTrajectory> plan_via(planners::PathFamily family, const PlanOptions&
                  (!optimized ? "a plan takes at most " + std::to_string(most)
                   : family == PathFamily::scurve
                       ? "scurve takes its via states from the bspline5 optimizer, which takes at most " +
-                            std::to_string(most) + " (its work grows as the cube of the count)"
+                            std::to_string(most) + " (a bound on its time)"
                       : "the bspline5 optimizer takes at most " + std::to_string(most) +
-                            " (its work grows as the cube of the count; give --times to skip it)")};
+                            " (a bound on its time; give --times to skip it)")};
   }
   if (optimized) {
     // no times: the optimizer chooses the intervals under the limits

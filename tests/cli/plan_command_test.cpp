@@ -296,9 +296,9 @@ TEST(PlanCommandTest, BadInputIsExitTwoWithOneLineNamingTheField) {
   // #16 class 5: via points beyond what the optimizer (or any plan) takes, refused at once
   std::string via, many, times = "0";
   // appended piecewise: GCC 12 warns falsely (-Wstringop-overflow) on "x" + std::string
-  for (int i = 1; i <= 299; ++i) {
+  for (int i = 1; i <= 999; ++i) {
     if (i > 1) via += ';';
-    via += std::to_string(i / 300.0);
+    via += std::to_string(i / 1000.0);
   }
   for (int i = 1; i <= 10000; ++i) {
     if (i > 1) many += ';';
@@ -310,8 +310,8 @@ TEST(PlanCommandTest, BadInputIsExitTwoWithOneLineNamingTheField) {
   }
   const BadInput counts[] = {
       {"--profile bspline5 --q0 0 --qf 1 --vmax 1 --amax 1 --jmax 10 --via '" + via + "'",
-       "trajsim plan: --via: 299 points (301 via points with --q0 and --qf); the bspline5 optimizer takes at most 200 "
-       "(its work grows as the cube of the count; give --times to skip it)\n"},
+       "trajsim plan: --via: 999 points (1001 via points with --q0 and --qf); the bspline5 optimizer takes at most 1000 "
+       "(a bound on its time; give --times to skip it)\n"},
       {"--profile cubic_spline --q0 0 --qf 1 --via '" + many + "' --times " + times,
        "trajsim plan: --via: 10000 points (10002 via points with --q0 and --qf); a plan takes at most 10000\n"},
   };

@@ -115,6 +115,77 @@ TEST(BSpline5OptimizerProperty, NeverViolatesTheBounds) {
   EXPECT_EQ(violations, 0);
 }
 
+// smooth via points, as a robot's path samples them: per joint a random sum of three sines
+// (amplitudes up to 1.5 rad, up to two periods over the path) at `points` equal steps of the
+// path parameter
+std::vector<std::vector<double>> smooth_path(std::mt19937_64& rng, int points, int joints) {
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::vector<std::vector<double>> out(static_cast<size_t>(points), std::vector<double>(static_cast<size_t>(joints)));
+  for (int j = 0; j < joints; ++j) {
+    double amp[3], freq[3], phase[3];
+    for (int k = 0; k < 3; ++k) {
+      amp[k] = 1.5 * unit(rng) / (k + 1);
+      freq[k] = 2 * pi * 2 * unit(rng);
+      phase[k] = 2 * pi * unit(rng);
+    }
+    for (int i = 0; i < points; ++i) {
+      const double s = static_cast<double>(i) / (points - 1);
+      double q = 0;
+      for (int k = 0; k < 3; ++k) q += amp[k] * std::sin(freq[k] * s + phase[k]);
+      out[static_cast<size_t>(i)][static_cast<size_t>(j)] = q;
+    }
+  }
+  return out;
+}
+
+// The interior point (lifted, exact derivatives) against SLSQP (reduced, finite differences),
+// from the same start on the same problem, over random limits and weights: both keep every
+// limit, and on smooth paths (24 to 80 via points, 1 to 6 joints) the interior point's objective
+// is never worse than SLSQP's by more than 1e-6 relative (the "same optimum"). Measured
+// over 400 cases: the same in 382, better in 18 (by up to 97 %: SLSQP stalled), worse in none.
+// On random zigzags the problem has several local optima and either method may end in a worse
+// one: printed, not asserted (400 cases: the same in 370, better in 28, worse in 2, by 0.16 % at
+// most).
+TEST(BSpline5OptimizerProperty, InteriorPointReachesSlsqpsOptimum) {
+  std::mt19937_64 rng(testing::test_seed() + 17);
+  std::uniform_real_distribution<double> unit(0, 1);
+  // SLSQP takes ~0.5 s on an 80-point problem: 1 case in 2000 (5 per kind by default, 50 in CI)
+  const int cases = std::max(5, testing::test_cases() / 2000);
+  for (int zigzag = 0; zigzag < 2; ++zigzag) {
+    double worst = -1, best = 1;
+    int violations = 0, better = 0, same = 0, worse = 0;
+    for (int c = 0; c < cases; ++c) {
+      SCOPED_TRACE("case " + std::to_string(c));
+      const int points = 24 + static_cast<int>(57 * unit(rng)), joints = 1 + c % 6;
+      const auto via = zigzag ? random_via(rng, points, joints).points : smooth_path(rng, points, joints);
+      std::vector<Limits> limits;
+      for (int j = 0; j < joints; ++j) limits.push_back({0.5 + 2 * unit(rng), 1 + 10 * unit(rng), 5 + 50 * unit(rng)});
+      const TimeJerkWeights w{1.0, std::pow(10.0, -6 + 5 * unit(rng))};
+      BSpline5OptimizerOptions ip, sq;
+      ip.method = BSpline5Method::interior_point;
+      sq.method = BSpline5Method::slsqp;
+      auto a = optimize_bspline5(via, limits, w, ip);
+      auto b = optimize_bspline5(via, limits, w, sq);
+      ASSERT_TRUE(a) << a.error().message;
+      ASSERT_TRUE(b) << b.error().message;
+      violations += count_violations(*a, limits) + count_violations(*b, limits);
+      const double rel = (a->objective - b->objective) / b->objective;
+      worst = std::max(worst, rel);
+      best = std::min(best, rel);
+      (rel < -1e-6 ? better : rel > 1e-6 ? worse : same) += 1;
+      if (!zigzag) {
+        EXPECT_LE(rel, 1e-6) << points << " points, " << joints << " joints: " << a->status << " " << a->objective
+                             << " against " << b->objective;
+      }
+    }
+    std::printf(
+        "%s paths, interior point against SLSQP over %d cases: %d better, %d the same (1e-6), %d worse; relative "
+        "difference from %.2e to %.2e\n",
+        zigzag ? "zigzag" : "smooth", cases, better, same, worse, best, worst);
+    EXPECT_EQ(violations, 0);
+  }
+}
+
 // the shortest uniform scaling s of h meeting every control-point bound, by bisection
 // on feasibility (independent of the optimizer's closed-form start)
 double uniform_scaling_time(const ViaPoints& shape, const std::vector<Limits>& limits) {

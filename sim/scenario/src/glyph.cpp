@@ -71,7 +71,7 @@ Result<Glyph> omega_glyph(const OmegaSpec& spec) {
   if (!(via_count <= static_cast<double>(planners::kMaxOptimizedViaPoints))) {
     return Error{"arc_spacing / line_spacing: " + format_number(spec.arc_spacing) + " m / " +
                  format_number(spec.line_spacing) + " m on a glyph of size " + format_number(spec.size) + " m give " +
-                 format_value("%.3g", via_count) + " via points; a path takes at most " +
+                 format_value(via_count < 1e6 ? "%.0f" : "%.3g", via_count) + " via points; a path takes at most " +
                  std::to_string(planners::kMaxOptimizedViaPoints) +
                  " (the bspline5 optimizer times every path profile)"};
   }

@@ -1,4 +1,4 @@
-# expect: path_arc_spacing_tiny.yaml:17: path.omega.arc_spacing / line_spacing: 1e-09 m / 0.05 m on a glyph of size 0.2 m give 5.56e+08 via points; a path takes at most 200
+# expect: path_arc_spacing_tiny.yaml:17: path.omega.arc_spacing / line_spacing: 1e-09 m / 0.05 m on a glyph of size 0.2 m give 5.56e+08 via points; a path takes at most 1000
 # The Omega test: the UR5's tool draws an "Ω" through unequally spaced Cartesian via points
 # (denser on the arc than on the feet) with a fixed tool orientation, under computed torque.
 # The via points go through the UR5's analytic IK (branch nearest path.start_near, then each

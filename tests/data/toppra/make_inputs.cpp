@@ -17,8 +17,12 @@ int main(int argc, char** argv) {
   auto s = sim::load_scenario(scen).value();
   auto robot = sim::Robot::load(s.robot).value();
   auto limits = sim::scenario_limits(s, robot);
-  auto opt =
-      planners::optimize_bspline5(s.cartesian->joints, limits, {s.profile.weight_time, s.profile.weight_jerk}).value();
+  // SLSQP's optimum, as when the data was made (README.md, step 1)
+  planners::BSpline5OptimizerOptions slsqp;
+  slsqp.method = planners::BSpline5Method::slsqp;
+  auto opt = planners::optimize_bspline5(s.cartesian->joints, limits, {s.profile.weight_time, s.profile.weight_jerk},
+                                         slsqp)
+                 .value();
   planners::ViaPoints via{opt.times, s.cartesian->joints};
   auto path = planners::plan_cubic_spline(via).value();
   auto loaded = robot.with_payload(s.payload.mass).value();

@@ -434,6 +434,29 @@ TEST(RunScenarioTest, OmegaProfilesShareTheOptimumsTimes) {
 namespace trajsim::sim {
 namespace {
 
+// The bspline5 optimum of the shipped Omega (33 via points, 6 joints) by both methods: the
+// interior point (the default at 32 intervals) reaches SLSQP's objective (the issue asks 1e-6
+// relative; measured 2.8e-11, the interior point's lower) and its via times differ by 3.2e-6 s at most.
+TEST(RunScenarioTest, BothOptimizerMethodsReachTheOmegasOptimum) {
+  const Scenario s = load_scenario(source_dir() + "/scenarios/omega_ur5.yaml").value();
+  const Robot robot = Robot::load(s.robot).value();
+  const auto limits = scenario_limits(s, robot);
+  const planners::TimeJerkWeights w{s.profile.weight_time, s.profile.weight_jerk};
+  planners::BSpline5OptimizerOptions ip, sq;
+  ip.method = planners::BSpline5Method::interior_point;
+  sq.method = planners::BSpline5Method::slsqp;
+  const auto a = planners::optimize_bspline5(s.cartesian->joints, limits, w, ip).value();
+  const auto b = planners::optimize_bspline5(s.cartesian->joints, limits, w, sq).value();
+  std::printf("Omega optimum: interior point %.12f (%d iterations, %s), SLSQP %.12f (%d evaluations)\n", a.objective,
+              a.iterations, a.status.c_str(), b.objective, b.iterations);
+  EXPECT_NEAR(a.objective, b.objective, 1e-6 * b.objective);
+  double worst = 0;
+  for (size_t i = 0; i < a.times.size(); ++i) worst = std::max(worst, std::abs(a.times[i] - b.times[i]));
+  std::printf("largest difference of the via times: %.2e s\n", worst);
+  EXPECT_LT(worst, 1e-4);
+  EXPECT_EQ(a.status, "IPOPT: solved");
+}
+
 // topp on the Omega path against TOPP-RA's own C++ library (tests/data/toppra/README.md: the
 // same path, model, payload and limits; both discretizations, three grids, the scenario's
 // limits and the torque-bound ones). Measured: equal to 1.3e-11 relative at worst (collocation,
@@ -445,8 +468,13 @@ TEST(RunScenarioTest, ToppAgreesWithToppraOnTheOmegaPath) {
   const Scenario s = load_scenario(source_dir() + "/scenarios/omega_ur5.yaml").value();
   const Robot robot = Robot::load(s.robot).value();
   const auto limits = scenario_limits(s, robot);
-  const auto opt =
-      planners::optimize_bspline5(s.cartesian->joints, limits, {s.profile.weight_time, s.profile.weight_jerk}).value();
+  // the times the reference was made with: SLSQP's optimum (the interior point's, the default
+  // at 33 points since, differs from it by up to 3.2e-6 s in the via times)
+  planners::BSpline5OptimizerOptions slsqp;
+  slsqp.method = planners::BSpline5Method::slsqp;
+  const auto opt = planners::optimize_bspline5(s.cartesian->joints, limits,
+                                               {s.profile.weight_time, s.profile.weight_jerk}, slsqp)
+                       .value();
   const auto path = planners::plan_cubic_spline({opt.times, s.cartesian->joints}).value();
   const Robot loaded = robot.with_payload(s.payload.mass).value();
   RobotPathDynamics dyn(loaded);
@@ -478,8 +506,10 @@ TEST(RunScenarioTest, ToppAgreesWithToppraOnTheOmegaPath) {
     ++rows;
   }
   EXPECT_EQ(rows, 12);
+  // plan_path's path is at the default method's times (the interior point at 32 intervals),
+  // up to 3.2e-6 s from SLSQP's: measured 3.5e-8 relative from the reference's duration
   const PathPlan t = plan_path(s, robot, "topp").value();
-  EXPECT_NEAR(t.trajectory.duration(), interpolation_1000, 1e-9 * interpolation_1000);
+  EXPECT_NEAR(t.trajectory.duration(), interpolation_1000, 1e-6 * interpolation_1000);
   ASSERT_EQ(t.report.times.size(), opt.times.size());
   for (double miss : via_point_misses(s, t.trajectory, t.report.times)) EXPECT_LT(miss, 1e-9);
   for (size_t i = 0; i < limits.size(); ++i) {

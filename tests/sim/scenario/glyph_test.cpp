@@ -108,25 +108,25 @@ TEST(GlyphTest, BadSpecsNameTheField) {
 
 // #16 class 5: the via-point count is known before sampling. The arc of the scenario's glyph
 // is r (2 pi - 2 g) with r = size / (1 + cos g), g = 35 deg: 0.5565 m; each foot (0.6 r =
-// 0.066 m) takes 2 steps of line_spacing 0.05. At arc_spacing 2.9 mm the arc takes
-// ceil(0.5565 / 0.0029) = 192 steps: 197 via points, accepted; at 2.8 mm 199 steps, 204 points,
-// refused (at most 200). A spacing of 1e-12 m (which overflowed the step count before) is
-// refused at once with its count.
+// 0.066 m) takes 2 steps of line_spacing 0.05. At arc_spacing 0.56 mm the arc takes
+// ceil(0.5565 / 0.00056) = 994 steps: 999 via points, accepted; at 0.557 mm 1000 steps, 1005
+// points, refused (at most 1000). A spacing of 1e-12 m (which overflowed the step count before)
+// is refused at once with its count.
 TEST(GlyphTest, ViaPointCountIsBoundedBeforeSampling) {
   const double g = 35.0 * std::numbers::pi / 180, r = 0.20 / (1 + std::cos(g)),
                arc = r * (2 * std::numbers::pi - 2 * g);
   OmegaSpec o = scenario_spec();
-  o.arc_spacing = 0.0029;
+  o.arc_spacing = 0.00056;
   auto ok = omega_glyph(o);
   ASSERT_TRUE(ok) << ok.error().message;
-  EXPECT_EQ(ok->via.size(), static_cast<size_t>(2 * 2 + std::ceil(arc / 0.0029) + 1));
-  EXPECT_EQ(ok->via.size(), 197u);
-  o.arc_spacing = 0.0028;
+  EXPECT_EQ(ok->via.size(), static_cast<size_t>(2 * 2 + std::ceil(arc / 0.00056) + 1));
+  EXPECT_EQ(ok->via.size(), 999u);
+  o.arc_spacing = 0.000557;
   auto refused = omega_glyph(o);
   ASSERT_FALSE(refused);
   EXPECT_EQ(refused.error().message,
-            "arc_spacing / line_spacing: 0.0028 m / 0.05 m on a glyph of size 0.2 m give 204 via points; a path takes "
-            "at most 200 (the bspline5 optimizer times every path profile)");
+            "arc_spacing / line_spacing: 0.000557 m / 0.05 m on a glyph of size 0.2 m give 1005 via points; a path "
+            "takes at most 1000 (the bspline5 optimizer times every path profile)");
   o.arc_spacing = 1e-12;
   auto tiny = omega_glyph(o);
   ASSERT_FALSE(tiny);

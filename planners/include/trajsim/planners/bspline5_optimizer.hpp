@@ -8,21 +8,28 @@
 // (The paper this follows weights the time term by the joint count N as well;
 // that is W_T here times N.)
 //
-// Method: NLopt's SLSQP (sequential quadratic programming, LD_SLSQP). The problem
-// is smooth and small (one variable per interval) with many inequality
-// constraints, several active at the optimum: a quasi-Newton SQP converges in
-// tens of iterations where COBYLA needs thousands of evaluations. Gradients are
-// central finite differences (the spline's dependence on its knots has no
-// convenient closed form; one evaluation is one small LU solve). Constraints are
-// written as (x / L)^2 - 1 <= 0, smooth and one per control point, with L
-// tightened by 1e-7 relative so that SLSQP's own tolerance never shows as a
-// violation; the first and last control point of each derivative are the end
-// conditions themselves (clamped knots), checked once instead. Variables are scaled
-// by the start point and the objective by its start value. The start is the uniform
-// time scaling of the lower bounds that just meets the tightest limit (exact for
-// rest-to-rest moves: a scaled spline's V, A, J scale by 1/s, 1/s^2, 1/s^3). SLSQP is
-// restarted from its result while that still improves the objective (its
-// quasi-Newton model can stall with finite-difference gradients), and the best
+// Two methods (BSpline5Method), the same problem and the same start, which is the uniform
+// time scaling of the lower bounds that just meets the tightest limit (exact for rest-to-rest
+// moves: a scaled spline's V, A, J scale by 1/s, 1/s^2, 1/s^3). Limits are tightened by 1e-7
+// relative inside both, so that a solver's own tolerance never shows as a violation; the first
+// and last control point of each derivative are the end conditions themselves (clamped knots),
+// checked once instead.
+//
+// Interior point (from kInteriorPointIntervals intervals on): IPOPT with MUMPS on the lifted
+// problem, where the control points are variables beside the intervals and the spline's
+// definition is a set of local equality constraints (planners/src/bspline5_lifted.hpp). Its
+// Jacobian and Hessian are exact (second-order dual numbers for the knots' rational functions)
+// and banded, so an iteration costs O(n) and the iterations stay about flat (13 at 33, 98 and
+// 287 via points of the resampled Omega). Its result is re-solved as the spline itself and
+// checked like any other point; should IPOPT not converge, SLSQP takes over from the start.
+//
+// SLSQP (below that, and as the tests' independent reference): NLopt's sequential quadratic
+// programming (LD_SLSQP) on the intervals alone, with central finite-difference gradients (one
+// evaluation is one banded LU solve) and constraints (x / L)^2 - 1 <= 0, one per control
+// point; variables scaled by the start point and the objective by its start value. A dense
+// quasi-Newton method: its iterations grow with n and each costs O(n^3), which is why it wins
+// only on small problems. It is restarted from its result while that still improves the
+// objective (its quasi-Newton model can stall with finite-difference gradients), and the best
 // feasible point visited is returned.
 #pragma once
 
@@ -40,17 +47,35 @@ struct TimeJerkWeights {
   double jerk = 1e-3;  //!< W_J, per unit of sum_j int q_j'''^2 dt [s^5/rad^2]; >= 0
 };
 
-/// The most via points the optimizer takes (start and end included). Its work grows as N^3
-/// (finite-difference gradients of 2N spline solves, a dense SQP on N - 1 intervals): the
-/// Omega's 33 points take 0.14 s, 100 about 4 s, 300 some 150 s; 200 bounds a plan to well
-/// under a minute (#16 class 5).
-inline constexpr std::size_t kMaxOptimizedViaPoints = 200;
+/// The most via points the optimizer takes (start and end included): a bound on a plan's time
+/// and memory (#16 class 5). The interior point's work grows about linearly: the resampled
+/// Omega's 287 points take about 1.1 s (bench/README.md).
+inline constexpr std::size_t kMaxOptimizedViaPoints = 1000;
+
+/// How optimize_bspline5 solves its problem.
+enum class BSpline5Method {
+  /// SLSQP below kInteriorPointIntervals intervals, the interior point from there: whichever is
+  /// faster at that size (bench/README.md, "The B-spline optimizer's growth").
+  automatic,
+  /// IPOPT on the lifted problem (the control points as variables, sparse exact derivatives;
+  /// planners/src/bspline5_lifted.hpp): O(n) per iteration, iterations about flat in n.
+  interior_point,
+  /// NLopt's SLSQP on the intervals alone with finite-difference gradients: O(n^3) per
+  /// iteration, kept as the independent reference the tests compare against.
+  slsqp,
+};
+
+/// From this many intervals on, `automatic` uses the interior point: side by side on the
+/// resampled Omega it took 50.0 ms at 23 intervals against SLSQP's 51.0 ms, 43.4 against 29.3
+/// at 19, and 71.2 against 104 at 32.
+inline constexpr std::size_t kInteriorPointIntervals = 24;
 
 /// Settings of the optimizer.
 struct BSpline5OptimizerOptions {
-  BSpline5Ends ends;                 //!< end derivatives (default: at rest)
-  double min_interval = 1e-3;        //!< floor of every h_i [s] (for via points that do not move)
-  int max_evaluations = 3000;        //!< SLSQP objective evaluations, over all runs
+  BSpline5Ends ends;                                  //!< end derivatives (default: at rest)
+  BSpline5Method method = BSpline5Method::automatic;  //!< the solver (the max-jerk problem: always SLSQP)
+  double min_interval = 1e-3;                         //!< floor of every h_i [s] (for via points that do not move)
+  int max_evaluations = 3000;                         //!< SLSQP objective evaluations, over all runs
   double relative_tolerance = 1e-7;  //!< stop when h (relative) or the objective (relative) changes less
 };
 
