@@ -170,36 +170,52 @@ BENCHMARK(topp_omega)
     ->Unit(benchmark::kMillisecond);
 
 // The bspline5 optimizer's growth with the via-point count (#18 item 4): the Omega of
-// scenarios/omega_ur5.yaml resampled (its arc and line spacing divided by the same factor, the
-// glyph and the IK unchanged) to about Arg via points, its limits (vmax 1, amax 4, jmax 30) and
-// weights (1, 1e-3). Counters: the via points, SLSQP evaluations and the optimum's objective.
+// scenarios/omega_ur5.yaml resampled (its arc and line spacing divided by one factor, the
+// glyph and the IK unchanged) to at least Arg 0 via points, its limits (vmax 1, amax 4, jmax
+// 30) and weights (1, 1e-3); Arg 1: 0 the default method (the interior point from 24 intervals),
+// 1 SLSQP, 2 the interior point. Counters: the via points, the solver's iterations (IPOPT's, or SLSQP's objective
+// evaluations) and the optimum's objective.
 void bspline5_scaling(benchmark::State& state) {
-  auto spec = sim::load_scenario(model_path("scenarios/omega_ur5.yaml")).value().path_spec;
-  const double target = static_cast<double>(state.range(0));
+  const auto shipped = sim::load_scenario(model_path("scenarios/omega_ur5.yaml")).value().path_spec;
+  const auto target = static_cast<std::size_t>(state.range(0));
   // 33 points at the shipped spacing; the count grows about linearly with 1 / spacing
-  const double factor = (target - 1) / 32;
-  spec.omega->arc_spacing /= factor;
-  spec.omega->line_spacing /= factor;
-  const auto path = sim::resolve_path(spec, "omega").value();
+  double factor = (static_cast<double>(target) - 1) / 32;
+  sim::CartesianPath path;
+  for (;; factor *= 1.005) {
+    auto spec = shipped;
+    spec.omega->arc_spacing /= factor;
+    spec.omega->line_spacing /= factor;
+    path = sim::resolve_path(spec, "omega").value();
+    if (path.joints.size() >= target) break;
+  }
   std::vector<planners::Limits> limits(6, planners::Limits{1.0, 4.0, 30.0});
   planners::BSpline5OptimizerOptions options;
-  options.method = state.range(1) ? planners::BSpline5Method::slsqp : planners::BSpline5Method::interior_point;
-  int evaluations = 0;
+  if (state.range(1) == 1) options.method = planners::BSpline5Method::slsqp;
+  if (state.range(1) == 2) options.method = planners::BSpline5Method::interior_point;
+  int iterations = 0;
   double objective = 0;
   for (auto _ : state) {
     const auto opt = planners::optimize_bspline5(path.joints, limits, {1.0, 1e-3}, options).value();
-    evaluations = opt.iterations;
+    iterations = opt.iterations;
     objective = opt.objective;
     benchmark::DoNotOptimize(objective);
   }
   state.counters["points"] = static_cast<double>(path.joints.size());
-  state.counters["evaluations"] = evaluations;
+  state.counters["iterations"] = iterations;
   state.counters["objective"] = objective;
-  if (std::getenv("TRAJSIM_PRINT_OBJ")) std::fprintf(stderr, "objective %.12f\n", objective);
 }
+// SLSQP only to 100 points: it took 153 s at 300, and refuses 200 intervals or more
 BENCHMARK(bspline5_scaling)
-    ->ArgsProduct({{10, 20, 25, 33, 100, 300}, {0, 1}})
-    ->ArgNames({"points", "slsqp"})
+    ->Args({10, 0})
+    ->Args({33, 0})
+    ->Args({100, 0})
+    ->Args({300, 0})
+    ->Args({900, 0})
+    ->Args({10, 1})
+    ->Args({33, 1})
+    ->Args({100, 1})
+    ->Args({10, 2})
+    ->ArgNames({"points", "method"})
     ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

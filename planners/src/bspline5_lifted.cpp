@@ -629,6 +629,10 @@ LiftedSolution solve_lifted(const LiftedProblem& p, const std::vector<double>& h
   app->Options()->SetIntegerValue("max_iter", max_iterations);
   // the adaptive barrier update: 13 iterations on the 98- and 287-point Omegas, 19 monotone
   app->Options()->SetStringValue("mu_strategy", "adaptive");
+  // MUMPS's ordering: AMD. Side by side on the resampled Omega (33 / 100 / 300 / 900 points):
+  // 60 / 155 / 721 / 11,400 ms, against 72 / 225 / 1,080 / 26,100 with the automatic choice
+  // (AMF here) and 48 / 213 / 815 / 12,400 with QAMD
+  app->Options()->SetIntegerValue("mumps_pivot_order", 0);
   LiftedSolution out;
   if (app->Initialize() != Ipopt::Solve_Succeeded) {
     out.status = "IPOPT failed to initialize";
