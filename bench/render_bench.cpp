@@ -107,6 +107,8 @@ void BM_Renderer(benchmark::State& state) {
   const bool full = state.range(3) != 0;
   o.floor = full;
   o.shadows = full;
+  if (state.range(3) == 2) o.robot_alpha = 0.35;
+  if (state.range(4) > 0) o.shadow_size = static_cast<int>(state.range(4));
   auto r = Renderer::create(ur5().model(), o);
   if (!r) {
     state.SkipWithError(r.error().message.c_str());
@@ -136,11 +138,16 @@ void BM_Renderer(benchmark::State& state) {
 // the default video size (1280x720, MSAA 4) and 640x480
 BENCHMARK(BM_BareMujocoLoop)->Args({1280, 720, 4})->Args({640, 480, 4})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Renderer)
-    ->Args({1280, 720, 4, 0})
-    ->Args({1280, 720, 4, 1})
-    ->Args({1280, 720, 0, 1})
-    ->Args({640, 480, 4, 0})
-    ->Args({640, 480, 4, 1})
+    ->Args({1280, 720, 4, 0, 0})
+    ->Args({1280, 720, 4, 1, 0})
+    ->Args({1280, 720, 0, 1, 0})
+    ->Args({640, 480, 4, 0, 0})
+    ->Args({640, 480, 4, 1, 0})
+    ->Args({1280, 720, 4, 2, 2048})
+    ->Args({1280, 720, 4, 2, 1024})
+    ->Args({1280, 720, 2, 2, 2048})
+    ->Args({1280, 720, 0, 2, 2048})
+    ->Args({1280, 720, 0, 2, 1024})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
