@@ -412,6 +412,7 @@ std::optional<Error> write_samples(const JointTrajectory& traj, const std::strin
 }
 
 int run_plan(const PlanOptions& o) {
+  serve_large_blocks_from_the_heap();  // the bspline5 optimizer's MUMPS workspace
   const std::string cmd = "plan";
   Result<JointTrajectory> traj = Error{""};
   std::vector<double> torque_use;  // topp with --robot: peak |tau| / limit per joint

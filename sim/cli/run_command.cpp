@@ -54,6 +54,7 @@ std::string list_text(const std::vector<double>& v, double scale, const char* fm
 }
 
 int run_run(const RunOptions& o) {
+  serve_large_blocks_from_the_heap();  // the bspline5 optimizer's MUMPS workspace
   auto scenario = sim::load_scenario(o.scenario);
   if (!scenario) return fail("run", scenario.error());
   // bad render flags are bad input: found before anything runs
