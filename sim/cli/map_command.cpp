@@ -125,7 +125,9 @@ int run_residual(const ResidualOptions& o) {
   // and R w^2 / (a_peak) (the dimensionless residual per unit peak acceleration)
   const double apeak = move.peaks().acceleration;
   std::ostringstream os;
-  os << "f_hz,f_times_T,residual,residual_w2_over_apeak" << (shaper ? ",percent_of_unshaped" : "") << "\n";
+  // (the residual in the unit of --q0 and --qf, u: units are the user's)
+  os << "f [Hz],f_times_T [1],residual [u],residual_w2_over_apeak [1]" << (shaper ? ",percent_of_unshaped [%]" : "")
+     << "\n";
   std::printf("%s %g -> %g: T = %.6g s, peak |a| %.6g, zeta %g\n%10s %10s %14s %14s%s\n", label.c_str(), o.q0, o.qf,
               move.duration(), apeak, o.zeta, "f [Hz]", "f T", "R", "R w^2 / a_pk", shaper ? "  % of unshaped" : "");
   for (int k = 0; k <= o.steps; ++k) {

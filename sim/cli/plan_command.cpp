@@ -386,11 +386,13 @@ std::optional<Error> write_samples(const JointTrajectory& traj, const std::strin
   std::FILE* file = owned.get();
   // header
   if (traj.size() == 1) {
-    std::fputs("t,q,v,a,j\n", file);
+    std::fputs("t [s],q [u],v [u/s],a [u/s^2],j [u/s^3]\n", file);
   } else {
-    // (axis_i_q, not q0: q0 is the start position of --q0)
-    std::fputs("t", file);
-    for (size_t i = 0; i < traj.size(); ++i) std::fprintf(file, ",axis%zu_q,axis%zu_v,axis%zu_a,axis%zu_j", i, i, i, i);
+    // (axis_i_q, not q0: q0 is the start position of --q0; u: the unit of --q0, the user's)
+    std::fputs("t [s]", file);
+    for (size_t i = 0; i < traj.size(); ++i) {
+      std::fprintf(file, ",axis%zu_q [u],axis%zu_v [u/s],axis%zu_a [u/s^2],axis%zu_j [u/s^3]", i, i, i, i);
+    }
     std::fputs("\n", file);
   }
   std::vector<planners::State> states;
@@ -548,7 +550,9 @@ std::function<int()> add_plan_command(CLI::App& app, PlanRobotLoader robot_loade
   plan->add_option("--weight-time", o->weight_time, "bspline5 optimizer: W_T [1/s] (default 1)");
   plan->add_option("--weight-jerk", o->weight_jerk, "bspline5 optimizer: W_J (default 1e-3)");
   plan->add_flag("--json", o->json, "print one JSON object instead of the table");
-  plan->add_option("--samples", o->samples, "write samples to this CSV (t,q,v,a,j per axis)");
+  plan->add_option(
+      "--samples", o->samples,
+      "write samples to this CSV (t [s], then q [u], v [u/s], a [u/s^2], j [u/s^3] per axis; u: the unit of --q0)");
   plan->add_option("--dt", o->dt, "sample period for --samples [s]");
   plan->add_option("--robot", o->robot, "topp: a robot file (URDF, MJCF) whose torque limits the plan keeps");
   plan->add_option("--payload", o->payload, "topp with --robot: a payload at the tool [kg] (default 0)");

@@ -44,8 +44,8 @@ TEST(CompareCommandTest, CompareWritesTheTables) {
   }
   const std::string csv = read(out + "/comparison.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "profile,ok,move_time,settling_time,cycle_time,settled,overshoot,residual_pp,frequency,tool_rms,tool_max,"
-            "peak_fraction_max,saturated_time,energy");
+            "profile,ok,move_time [s],settling_time [s],cycle_time [s],settled,overshoot [m],residual_pp [m],"
+            "frequency [Hz],tool_rms [m],tool_max [m],peak_fraction_max [1],saturated_time [s],energy [J]");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
   EXPECT_NE(read(out + "/comparison.md").find("| scurve |"), std::string::npos);
 }
@@ -67,8 +67,9 @@ TEST(CompareCommandTest, OmegaCompareWritesTheTablesAndThePareto) {
   EXPECT_LT(j["runs"][3]["move_time"].get<double>(), j["runs"][2]["move_time"].get<double>());
   const std::string csv = read(out + "/comparison.csv");
   EXPECT_NE(csv.substr(0, csv.find('\n'))
-                .find(",energy,max_jerk,jerk_integral,measured_max_jerk,measured_jerk_integral,path_max_deviation,"
-                      "path_rms_deviation,reference_max_deviation"),
+                .find(",energy [J],max_jerk [rad/s^3],jerk_integral [rad^2/s^5],measured_max_jerk [rad/s^3],"
+                      "measured_jerk_integral [rad^2/s^5],path_max_deviation [m],path_rms_deviation [m],"
+                      "reference_max_deviation [m]"),
             std::string::npos)
       << csv;
   const std::string md = read(out + "/comparison.md");
@@ -85,7 +86,8 @@ TEST(CompareCommandTest, OmegaCompareWritesTheTablesAndThePareto) {
   std::getline(rows, w0);
   std::getline(rows, w1);
   EXPECT_EQ(header,
-            "weight_time,weight_jerk,execution_time,jerk_integral,max_jerk,max_velocity,iterations,solve_time,status");
+            "weight_time [1/s],weight_jerk [s^5/rad^2],execution_time [s],jerk_integral [rad^2/s^5],max_jerk [rad/s^3],"
+            "max_velocity [rad/s],iterations,solve_time [s],status");
   auto field = [](const std::string& row, int k) {
     std::istringstream ss(row);
     std::string f;
@@ -120,9 +122,11 @@ TEST(CompareCommandTest, ParetoRunsSimulateEachOptimumAndTabulateWhatTheyMeasure
   std::istringstream rows(pareto);
   std::string header, line;
   std::getline(rows, header);
-  EXPECT_EQ(header,
-            "weight_time,weight_jerk,execution_time,jerk_integral,max_jerk,max_velocity,iterations,solve_time,status,"
-            "path_max_deviation,path_rms_deviation,tool_max_error,residual_amplitude,settling_time");
+  EXPECT_EQ(
+      header,
+      "weight_time [1/s],weight_jerk [s^5/rad^2],execution_time [s],jerk_integral [rad^2/s^5],max_jerk [rad/s^3],"
+      "max_velocity [rad/s],iterations,solve_time [s],status,"
+      "path_max_deviation [m],path_rms_deviation [m],tool_max_error [m],residual_amplitude [m],settling_time [s]");
   auto fields = [](const std::string& row) {
     std::vector<std::string> f;
     std::istringstream ss(row);
@@ -172,8 +176,8 @@ TEST(CompareCommandTest, SweepRunsOnTheSweepEngineWithOneComparisonPerValue) {
   }
   const std::string csv = read(out + "/sweep.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "run,hold,profile,ok,move_time,settling_time,cycle_time,settled,overshoot,residual_pp,frequency,tool_rms,"
-            "tool_max,peak_fraction_max,saturated_time,energy,error");
+            "run,hold,profile,ok,move_time [s],settling_time [s],cycle_time [s],settled,overshoot [m],residual_pp [m],"
+            "frequency [Hz],tool_rms [m],tool_max [m],peak_fraction_max [1],saturated_time [s],energy [J],error");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3) << csv;
   // bad input: exit 2 and one line naming the option or the key, the value and the rule; nothing written
   const std::pair<const char*, const char*> cases[] = {

@@ -37,7 +37,7 @@ TEST(MapCommandTest, ResidualCsvIsTheTrapezoidsClosedForm) {
   std::ifstream in(csv);
   std::string header, row;
   ASSERT_TRUE(std::getline(in, header));
-  EXPECT_EQ(header, "f_hz,f_times_T,residual,residual_w2_over_apeak");
+  EXPECT_EQ(header, "f [Hz],f_times_T [1],residual [u],residual_w2_over_apeak [1]");
   std::vector<std::vector<double>> rows;
   while (std::getline(in, row)) {
     std::stringstream ss(row);
@@ -85,7 +85,7 @@ TEST(MapCommandTest, ResidualWithAShaperIsTheShapersSensitivityCurve) {
   EXPECT_NE(r.out.find("trapezoidal+zvd 0 -> 1: T = 2.83333"), std::string::npos) << r.out;  // 1.5 + 4/3 s
   std::string h_plain, h_shaped;
   const auto plain = csv_rows(plain_csv, h_plain), shaped = csv_rows(shaped_csv, h_shaped);
-  EXPECT_EQ(h_shaped, "f_hz,f_times_T,residual,residual_w2_over_apeak,percent_of_unshaped");
+  EXPECT_EQ(h_shaped, "f [Hz],f_times_T [1],residual [u],residual_w2_over_apeak [1],percent_of_unshaped [%]");
   ASSERT_EQ(shaped.size(), 3u);
   const double v[3] = {50, 0, 50};
   for (int k = 0; k < 3; ++k) {

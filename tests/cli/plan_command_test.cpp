@@ -193,7 +193,7 @@ TEST(PlanCommandTest, SamplesCsvIncludesTheFinalInstant) {
   std::vector<std::string> lines;
   while (std::getline(in, line)) lines.push_back(line);
   ASSERT_EQ(lines.size(), 9u);
-  EXPECT_EQ(lines[0], "t,q,v,a,j");
+  EXPECT_EQ(lines[0], "t [s],q [u],v [u/s],a [u/s^2],j [u/s^3]");
   EXPECT_EQ(lines.back().substr(0, 4), "2,1.");  // t = 2, q = 1.5 (up to rounding)
   double t, q;
   ASSERT_EQ(std::sscanf(lines.back().c_str(), "%lf,%lf", &t, &q), 2);
@@ -203,7 +203,9 @@ TEST(PlanCommandTest, SamplesCsvIncludesTheFinalInstant) {
   ASSERT_EQ(r.status, 0) << r.err;
   std::ifstream in2(file);
   std::getline(in2, line);
-  EXPECT_EQ(line, "t,axis0_q,axis0_v,axis0_a,axis0_j,axis1_q,axis1_v,axis1_a,axis1_j");
+  EXPECT_EQ(line,
+            "t [s],axis0_q [u],axis0_v [u/s],axis0_a [u/s^2],axis0_j [u/s^3],axis1_q [u],axis1_v [u/s],axis1_a [u/s^2],"
+            "axis1_j [u/s^3]");
 }
 
 TEST(PlanCommandTest, ViaPointProfiles) {

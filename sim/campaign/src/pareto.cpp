@@ -84,8 +84,11 @@ std::optional<Error> pareto_physics(const Scenario& s, std::vector<ParetoRow>& r
 std::string pareto_csv(const std::vector<ParetoRow>& rows) {
   const bool measured = any_measured(rows);
   std::ostringstream os;
-  os << "weight_time,weight_jerk,execution_time,jerk_integral,max_jerk,max_velocity,iterations,solve_time,status";
-  if (measured) os << ",path_max_deviation,path_rms_deviation,tool_max_error,residual_amplitude,settling_time";
+  os << "weight_time [1/s],weight_jerk [s^5/rad^2],execution_time [s],jerk_integral [rad^2/s^5],max_jerk [rad/s^3],"
+        "max_velocity [rad/s],iterations,solve_time [s],status";
+  if (measured) {
+    os << ",path_max_deviation [m],path_rms_deviation [m],tool_max_error [m],residual_amplitude [m],settling_time [s]";
+  }
   os << '\n';
   for (const auto& r : rows) {
     os << format_value("%.9g", r.weight_time) << ',' << format_value("%.9g", r.weight_jerk) << ','

@@ -700,8 +700,8 @@ std::optional<std::size_t> best_unshaped(const TuneOutcome& t) {
 
 std::string tune_history_csv(const TuneOutcome& t) {
   std::ostringstream os;
-  os << "index,round,profile,amax_scale,jmax_scale,amax,jmax,feasible,settled,move_time,settling_time,cycle_time,"
-        "residual,peak_torque_fraction,saturated_time,runs\n";
+  os << "index,round,profile,amax_scale [1],jmax_scale [1],amax [rad/s^2],jmax [rad/s^3],feasible,settled,"
+        "move_time [s],settling_time [s],cycle_time [s],residual [1],peak_torque_fraction [1],saturated_time [s],runs\n";
   for (const auto& p : t.history) {
     std::string runs;
     for (const auto& r : p.runs) {
@@ -719,7 +719,7 @@ std::string tune_history_csv(const TuneOutcome& t) {
 
 std::string tune_pareto_csv(const TuneOutcome& t) {
   std::ostringstream os;
-  os << "index,profile,amax_scale,jmax_scale,move_time,settling_time,cycle_time\n";
+  os << "index,profile,amax_scale [1],jmax_scale [1],move_time [s],settling_time [s],cycle_time [s]\n";
   for (std::size_t i : t.pareto) {
     const auto& p = t.history[i];
     os << p.index << ',' << p.profile << ',' << format_number(p.amax_scale) << ',' << format_number(p.jmax_scale) << ','

@@ -196,9 +196,23 @@ std::string html_cell(const ResultColumn& c, const Summary& s) {
   return markdown_cell(c, s);
 }
 
+std::string csv_name(const ResultColumn& c) {
+  // appended piecewise: GCC 12 warns falsely (-Wstringop-overflow) on "x" + std::string
+  std::string out = c.key;
+  if (*c.unit != '\0') {
+    out += " [";
+    out += c.unit;
+    out += ']';
+  }
+  return out;
+}
+
 std::string csv_header(const std::vector<const char*>& keys) {
   std::string out;
-  for (const char* k : keys) out += std::string(",") + result_column(k).key;
+  for (const char* k : keys) {
+    out += ',';
+    out += csv_name(result_column(k));
+  }
   return out;
 }
 

@@ -106,9 +106,13 @@ Result<std::vector<std::string>> run_gnuplot(const std::string& script, std::vec
   return paths;
 }
 
-// the column of `name` in a sweep.csv header
+// the column of `name` in a sweep.csv header: the field itself, or the field with its unit
+// (`settling_time [s]`)
 Result<std::size_t> column_of(const std::vector<std::string>& header, const std::string& name) {
-  const auto it = std::find(header.begin(), header.end(), name);
+  const auto it = std::find_if(header.begin(), header.end(), [&](const std::string& field) {
+    return field == name || (field.size() > name.size() + 2 && field.compare(0, name.size() + 2, name + " [") == 0 &&
+                             field.back() == ']');
+  });
   if (it == header.end()) return Error{"sweep.csv: no column '" + name + "'"};
   return static_cast<std::size_t>(it - header.begin());
 }
@@ -204,8 +208,8 @@ Result<AdvantageMap> advantage_map(const std::string& sweep_csv, const std::stri
 
 std::string advantage_map_csv(const AdvantageMap& m) {
   std::ostringstream os;
-  os << m.x_key << ',' << m.y_key << ",settle_" << m.a << ",settle_" << m.b << ",cycle_" << m.a << ",cycle_" << m.b
-     << ",settling_advantage,cycle_advantage\n";
+  os << m.x_key << ',' << m.y_key << ",settle_" << m.a << " [s],settle_" << m.b << " [s],cycle_" << m.a << " [s],cycle_"
+     << m.b << " [s],settling_advantage [1],cycle_advantage [1]\n";
   for (const auto& c : m.cells) {
     os << num(c.x) << ',' << num(c.y) << ',' << num(c.settle_a) << ',' << num(c.settle_b) << ',' << num(c.cycle_a)
        << ',' << num(c.cycle_b) << ',' << num(c.settling_advantage()) << ',' << num(c.cycle_advantage()) << '\n';
@@ -386,7 +390,7 @@ Result<ProfileLines> profile_lines(const std::string& sweep_csv, const std::stri
 std::string profile_lines_csv(const ProfileLines& l) {
   std::ostringstream os;
   os << l.x_key;
-  for (const auto& p : l.profiles) os << ",settle_" << p << ",cycle_" << p;
+  for (const auto& p : l.profiles) os << ",settle_" << p << " [s],cycle_" << p << " [s]";
   os << '\n';
   for (std::size_t i = 0; i < l.xs.size(); ++i) {
     os << num(l.xs[i]);

@@ -367,7 +367,7 @@ TEST(ParallelSweepTest, CompareSweepRunsOneComparisonPerValueFromTheSweepsRuns) 
   // the table is the sweep's: one row per run, the key's column, the profile's
   const std::string csv = read(out / "sweep.csv");
   EXPECT_EQ(csv, sweep_csv(r->plan.axes, r->sweep.rows));
-  EXPECT_EQ(csv.rfind("run,hold,profile,ok,move_time,", 0), 0u) << csv;
+  EXPECT_EQ(csv.rfind("run,hold,profile,ok,move_time [s],", 0), 0u) << csv;
   EXPECT_NE(csv.find("\nr0001,0.3,trapezoidal,true,"), std::string::npos) << csv;
   EXPECT_EQ(read(out / "sweep.md"), sweep_table_markdown(r->plan.name, s.name, r->plan.axes, r->sweep.rows));
   EXPECT_TRUE(fs::exists(out / "sweep.json"));

@@ -89,11 +89,12 @@ ParetoRow sample_row() {
 
 TEST(ParetoTest, CsvIsAHeaderAndOneRowPerWeight) {
   EXPECT_EQ(pareto_csv({sample_row()}),
-            "weight_time,weight_jerk,execution_time,jerk_integral,max_jerk,max_velocity,iterations,solve_time,status\n"
+            "weight_time [1/s],weight_jerk [s^5/rad^2],execution_time [s],jerk_integral [rad^2/s^5],max_jerk [rad/s^3],"
+            "max_velocity [rad/s],iterations,solve_time [s],status\n"
             "1,0.001,3.4675,123.456,15.99,0.875,42,0.123457,XTOL_REACHED\n");
-  EXPECT_EQ(
-      pareto_csv({}),
-      "weight_time,weight_jerk,execution_time,jerk_integral,max_jerk,max_velocity,iterations,solve_time,status\n");
+  EXPECT_EQ(pareto_csv({}),
+            "weight_time [1/s],weight_jerk [s^5/rad^2],execution_time [s],jerk_integral [rad^2/s^5],max_jerk [rad/s^3],"
+            "max_velocity [rad/s],iterations,solve_time [s],status\n");
 }
 
 TEST(ParetoTest, MarkdownRoundsPerColumn) {

@@ -94,7 +94,7 @@ TEST(ResultsTableTest, CellsAreFormattedAsDocumented) {
 TEST(ResultsTableTest, RowsAndHeadersJoinTheCells) {
   const Summary s = run();
   const std::vector<const char*> keys = {"move_time", "settling_time", "energy"};
-  EXPECT_EQ(csv_header(keys), ",move_time,settling_time,energy");
+  EXPECT_EQ(csv_header(keys), ",move_time [s],settling_time [s],energy [J]");
   EXPECT_EQ(csv_fields(keys, s), ",1.25,0.0625,12.5");
   EXPECT_EQ(markdown_header(keys), " move [s] | settling [s] | energy [J] |");
   EXPECT_EQ(markdown_rule(keys), "---:|---:|---:|");

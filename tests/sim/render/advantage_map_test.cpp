@@ -19,8 +19,9 @@ namespace fs = std::filesystem;
 //   (x=10, y=2): a 0.3, b 0.2 -> -0.5;                     cycle 0.6 vs 0.5 -> -0.2
 //   (x=20, y=1): both 0 -> 0;                               cycle 0.3 vs 0.25 -> -0.2
 //   (x=20, y=2): b never settled -> undefined;             cycle undefined
+// (the header as sweep.csv writes it, each value column with its unit)
 constexpr const char* kTable =
-    "run,compliance.stiffness,profile.jmax,profile,ok,move_time,settling_time,cycle_time,error\n"
+    "run,compliance.stiffness,profile.jmax,profile,ok,move_time [s],settling_time [s],cycle_time [s],error\n"
     "r0000,\"[10, 3]\",1,scurve,true,0.3,0.1,0.4,\n"
     "r0001,\"[10, 3]\",2,scurve,true,0.3,0.3,0.6,\n"
     "r0002,\"[20, 6]\",1,scurve,true,0.3,0,0.3,\n"
@@ -29,6 +30,22 @@ constexpr const char* kTable =
     "r0005,\"[10, 3]\",2,trapezoidal,true,0.3,0.2,0.5,\n"
     "r0006,\"[20, 6]\",1,trapezoidal,true,0.25,0,0.25,\n"
     "r0007,\"[20, 6]\",2,trapezoidal,true,0.25,,,\"a, quoted \"\"error\"\"\"\n";
+
+// a sweep.csv written before the headers had units reads the same
+TEST(AdvantageMapTest, HeadersWithoutUnitsReadTheSame) {
+  std::string old = kTable;
+  const std::string with = "move_time [s],settling_time [s],cycle_time [s]";
+  old.replace(old.find(with), with.size(), "move_time,settling_time,cycle_time");
+  auto a = advantage_map(kTable, "compliance.stiffness", "profile.jmax", "scurve", "trapezoidal");
+  auto b = advantage_map(old, "compliance.stiffness", "profile.jmax", "scurve", "trapezoidal");
+  ASSERT_TRUE(a) << a.error().message;
+  ASSERT_TRUE(b) << b.error().message;
+  EXPECT_EQ(advantage_map_csv(*a), advantage_map_csv(*b));
+  // a key is not matched by a longer one that merely starts with it
+  auto bad = advantage_map(kTable, "compliance", "profile.jmax", "scurve", "trapezoidal");
+  ASSERT_FALSE(bad);
+  EXPECT_EQ(bad.error().message, "sweep.csv: no column 'compliance'");
+}
 
 TEST(AdvantageMapTest, CellsRatiosAndRegions) {
   auto m = advantage_map(kTable, "compliance.stiffness", "profile.jmax", "scurve", "trapezoidal");
@@ -131,8 +148,8 @@ TEST(AdvantageMapTest, ProfileLinesTabulateEveryProfileAgainstOneKey) {
   EXPECT_EQ(l->cycle[0][0], 1.2);
   EXPECT_FALSE(l->settle[2][1]);
   EXPECT_EQ(profile_lines_csv(*l),
-            "payload.mass,settle_trapezoidal,cycle_trapezoidal,settle_trapezoidal+zv,cycle_trapezoidal+zv,settle_"
-            "scurve,cycle_scurve\n1,0.4,1.2,0,0.85,0.05,0.95\n2,0.3,1.1,0.1,0.95,,\n");
+            "payload.mass,settle_trapezoidal [s],cycle_trapezoidal [s],settle_trapezoidal+zv [s],cycle_trapezoidal+zv "
+            "[s],settle_scurve [s],cycle_scurve [s]\n1,0.4,1.2,0,0.85,0.05,0.95\n2,0.3,1.1,0.1,0.95,,\n");
   const std::string md = profile_lines_markdown(*l);
   EXPECT_NE(md.find("| 1 | 1.2000 | **0.8500** | 0.9500 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| 2 | 0.3000 | 0.1000 | – |"), std::string::npos) << md;

@@ -6,7 +6,8 @@
 // (records/summary.*) and one entry to result_columns() (results_table.cpp).
 //
 // Values are SI in the Summary; `scale` converts them to the unit of the heading for the
-// tables people read (Markdown, HTML: m -> mm). CSV keeps SI and 9 significant digits.
+// tables people read (Markdown, HTML: m -> mm). CSV keeps SI and 9 significant digits, and
+// names each column with its unit: `key [unit]`.
 #pragma once
 
 #include <optional>
@@ -83,7 +84,11 @@ std::string markdown_cell(const ResultColumn& c, const Summary& s);
 /// (or the column's own `missing` text when it is not the dash).
 std::string html_cell(const ResultColumn& c, const Summary& s);
 
-/// The CSV header fields of `keys`, comma-separated, each preceded by a comma.
+/// A column's CSV header field: its key and its SI unit, `settling_time [s]` (a flag's, with no
+/// unit, the key alone).
+std::string csv_name(const ResultColumn& c);
+
+/// The CSV header fields of `keys` (csv_name), comma-separated, each preceded by a comma.
 std::string csv_header(const std::vector<const char*>& keys);
 
 /// The CSV fields of one run for `keys`, each preceded by a comma.
