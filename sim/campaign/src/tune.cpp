@@ -700,7 +700,7 @@ std::optional<std::size_t> best_unshaped(const TuneOutcome& t) {
 
 std::string tune_history_csv(const TuneOutcome& t) {
   std::ostringstream os;
-  os << "index,round,profile,amax_scale [1],jmax_scale [1],amax [rad/s^2],jmax [rad/s^3],feasible,settled,"
+  os << "index,round,profile,amax_scale [1],jmax_scale [1],amax [joint unit/s^2],jmax [joint unit/s^3],feasible,settled,"
         "move_time [s],settling_time [s],cycle_time [s],residual [1],peak_torque_fraction [1],saturated_time [s],runs\n";
   for (const auto& p : t.history) {
     std::string runs;
