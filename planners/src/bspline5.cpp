@@ -25,23 +25,9 @@ size_t find_span(const std::vector<double>& u, double t) {
 }
 
 // the p + 1 basis functions N_{s-p..s, p}(t) that are non-zero on span s
-// (Piegl & Tiller, The NURBS Book, A2.2)
 template <int P>
 std::array<double, P + 1> basis(const std::vector<double>& u, size_t s, double t) {
-  std::array<double, P + 1> n{}, left{}, right{};
-  n[0] = 1;
-  for (int j = 1; j <= P; ++j) {
-    left[j] = t - u[s + 1 - j];
-    right[j] = u[s + j] - t;
-    double saved = 0;
-    for (int r = 0; r < j; ++r) {
-      const double temp = n[r] / (right[r + 1] + left[j - r]);
-      n[r] = saved + right[r + 1] * temp;
-      saved = left[j - r] * temp;
-    }
-    n[j] = saved;
-  }
-  return n;
+  return detail::basis_functions<P>([&u](int k) { return u[static_cast<size_t>(k)]; }, static_cast<int>(s), t);
 }
 
 // d[k][r] = d^k N_{s-5+r, 5} / dt^k at t, k = 0..order (Piegl & Tiller A2.3); on span s

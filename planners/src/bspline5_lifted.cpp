@@ -79,26 +79,6 @@ Hyper reciprocal(const Hyper& b) {
 }
 Hyper operator/(const Hyper& a, const Hyper& b) { return a * reciprocal(b); }
 
-// the p + 1 basis functions non-zero on span s at t (Piegl & Tiller A2.2, as bspline5.cpp's),
-// u(k) the knots (any origin: the basis is translation-invariant)
-template <int P, class Knot>
-std::array<Hyper, P + 1> basis(Knot&& u, int s, const Hyper& t) {
-  std::array<Hyper, P + 1> n{}, left{}, right{};
-  n[0] = Hyper(1);
-  for (int j = 1; j <= P; ++j) {
-    left[j] = t - u(s + 1 - j);
-    right[j] = u(s + j) - t;
-    Hyper saved(0);
-    for (int r = 0; r < j; ++r) {
-      const Hyper temp = n[r] / (right[r + 1] + left[j - r]);
-      n[r] = saved + right[r + 1] * temp;
-      saved = left[j - r] * temp;
-    }
-    n[j] = saved;
-  }
-  return n;
-}
-
 // 3-point Gauss–Legendre on [-1, 1] (exact for the jerk's square, degree 4 on a span)
 constexpr double kGaussNode[3] = {-0.7745966692414834, 0.0, 0.7745966692414834};
 constexpr double kGaussWeight[3] = {5.0 / 9, 8.0 / 9, 5.0 / 9};
@@ -198,7 +178,7 @@ std::vector<Hyper> row_coefficients(int kind, int index, int n, const std::funct
   if (kind == 0) {
     const int s = 6 + index;
     const LocalKnots u(coef, n, s, s - 4, s + 5, h);
-    const auto b = basis<5>(u, s, Hyper(0));
+    const auto b = basis_functions<5>(u, s, Hyper(0));
     return {b[0], b[1], b[2], b[3], b[4]};
   }
   const LocalKnots u(coef, n, index + kind, index + kind, index + 6, h);
@@ -279,7 +259,7 @@ std::array<Hyper, 9> gram(int s, int n, const std::function<double(int, int)>& c
   std::array<Hyper, 9> G{};
   for (int g = 0; g < 3; ++g) {
     const Hyper t = (0.5 * (1 + kGaussNode[g])) * width;
-    const auto b = basis<2>(u, s, t);
+    const auto b = basis_functions<2>(u, s, t);
     const Hyper w = (0.5 * kGaussWeight[g]) * width;
     for (int r = 0; r < 3; ++r) {
       const Hyper wb = w * b[static_cast<size_t>(r)];
