@@ -7,9 +7,9 @@
 #include <cmath>
 #include <functional>
 #include <limits>
-#include <unordered_map>
 #include <mutex>
 #include <stdexcept>
+#include <unordered_map>
 #include <utility>
 
 #include "bspline5_internal.hpp"
@@ -82,10 +82,6 @@ Hyper operator/(const Hyper& a, const Hyper& b) { return a * reciprocal(b); }
 // 3-point Gauss–Legendre on [-1, 1] (exact for the jerk's square, degree 4 on a span)
 constexpr double kGaussNode[3] = {-0.7745966692414834, 0.0, 0.7745966692414834};
 constexpr double kGaussWeight[3] = {5.0 / 9, 8.0 / 9, 5.0 / 9};
-
-}  // namespace
-
-namespace {
 
 // The local frame of one constraint or span: knot differences from an origin knot as Hypers
 // over the intervals they involve.
