@@ -19,8 +19,8 @@
 // problem, where the control points are variables beside the intervals and the spline's
 // definition is a set of local equality constraints (planners/src/bspline5_lifted.hpp). Its
 // Jacobian and Hessian are exact (second-order dual numbers for the knots' rational functions)
-// and banded, so an iteration costs O(n) and the iterations stay about flat (13 at 33, 98 and
-// 287 via points of the resampled Omega). Its result is re-solved as the spline itself and
+// and banded, so an iteration costs O(n) and the iterations stay about flat (11 at 33 via
+// points of the resampled Omega, 13 at 100 and 301; 42 at 901). Its result is re-solved as the spline itself and
 // checked like any other point; should IPOPT not converge, SLSQP takes over from the start.
 //
 // SLSQP (below that, and as the tests' independent reference): NLopt's sequential quadratic
@@ -48,8 +48,8 @@ struct TimeJerkWeights {
 };
 
 /// The most via points the optimizer takes (start and end included): a bound on a plan's time
-/// and memory (#16 class 5). The interior point's work grows about linearly: the resampled
-/// Omega's 287 points take about 1.1 s (bench/README.md).
+/// and memory (#16 class 5). The interior point's work grows about linearly to 300 points, then
+/// faster: the resampled Omega's 301 points take about 0.7 s, 901 about 11 s (bench/README.md).
 inline constexpr std::size_t kMaxOptimizedViaPoints = 1000;
 
 /// How optimize_bspline5 solves its problem.
@@ -67,7 +67,8 @@ enum class BSpline5Method {
 
 /// From this many intervals on, `automatic` uses the interior point: side by side on the
 /// resampled Omega it took 50.0 ms at 23 intervals against SLSQP's 51.0 ms, 43.4 against 29.3
-/// at 19, and 71.2 against 104 at 32.
+/// at 19, and 71.2 against 104 at 32 (measured before MUMPS's ordering was set to AMD, which
+/// brought 32 intervals to 60 ms).
 inline constexpr std::size_t kInteriorPointIntervals = 24;
 
 /// Settings of the optimizer.
