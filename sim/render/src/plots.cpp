@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <initializer_list>
 #include <limits>
 
 #include "trajsim/io/subprocess.hpp"
@@ -22,9 +23,11 @@ constexpr double kLogFloorMm = 1e-6;
 constexpr const char* kColours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
                                     "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
 constexpr const char* kReferenceColour = "#2ca02c";
-// every script: a fixed left margin so stacked panels share their time axis; %g tick labels
+// every script: a fixed left margin so stacked panels share their time axis; %g tick labels;
+// the legend in one row above each panel's frame, where it covers no trace
 constexpr const char* kPreamble =
-    "set encoding utf8\nset grid\nset key top right font ',9'\nset lmargin 12\nset format y '%g'\n";
+    "set encoding utf8\nset grid\nset key horizontal tmargin right font ',9' samplen 2\nset lmargin 12\n"
+    "set format y '%g'\n";
 constexpr const char* kMeasuredColour = "#d95f02";
 
 // a gnuplot double-quoted string
@@ -77,15 +80,30 @@ std::vector<double> column(const Table<double>& table, std::size_t col) {
   return v;
 }
 
-// the range [lo, hi] of v padded by a quarter of its span on each side (1.5x the span)
-std::pair<double, double> padded_range(const std::vector<double>& v) {
+// the range [lo, hi] of the values, and its span
+std::pair<double, double> value_range(std::initializer_list<const std::vector<double>*> vs) {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (double x : v) {
-    if (!std::isfinite(x)) continue;
-    lo = std::min(lo, x);
-    hi = std::max(hi, x);
+  for (const auto* v : vs) {
+    for (double x : *v) {
+      if (!std::isfinite(x)) continue;
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+    }
   }
+  return {lo, hi};
+}
+
+// [lo, hi] padded by a quarter of its span on each side (1.5x the span), the span first
+// widened about its middle to at least `least` (so a signal at rounding-noise level, 1e-9 on a
+// joint that hardly moves, is drawn flat at the scale of the others rather than blown up)
+std::pair<double, double> padded_range(std::pair<double, double> r, double least) {
+  auto [lo, hi] = r;
   if (!(lo <= hi)) return {-1, 1};
+  if (hi - lo < least) {
+    const double mid = 0.5 * (lo + hi);
+    lo = mid - 0.5 * least;
+    hi = mid + 0.5 * least;
+  }
   const double span = hi - lo;
   const double pad = span > 0 ? 0.25 * span : std::max(1e-9, 0.25 * std::abs(hi));
   return {lo - pad, hi + pad};
@@ -149,7 +167,8 @@ Result<std::vector<std::string>> write_run_plots(const RunData& run, const PlotI
   // per joint: q_ref q qd_ref qd qdd_ref qdd qddd_ref qddd error torque (10 columns after t)
   constexpr std::size_t kCols = 10;
   std::vector<std::vector<double>> cols(joints * kCols);
-  std::vector<std::pair<double, double>> qdd_range(joints), jerk_range(joints);
+  // per quantity (q, qd, qdd, jerk) and joint: the y range drawn
+  std::vector<std::pair<double, double>> ranges[4];
   for (std::size_t j = 0; j < joints; ++j) {
     auto* c = &cols[j * kCols];
     c[0] = column(run.q_ref, j);
@@ -163,14 +182,29 @@ Result<std::vector<std::string>> write_run_plots(const RunData& run, const PlotI
     c[8].resize(n);
     for (std::size_t r = 0; r < n; ++r) c[8][r] = 1e3 * (c[0][r] - c[1][r]);
     c[9] = j < run.torque.cols ? column(run.torque, j) : std::vector<double>(n, NAN);
-    qdd_range[j] = padded_range(c[4]);
-    jerk_range[j] = padded_range(c[6]);
+  }
+  // q and qd: the reference and the measured; qdd and jerk: the reference only (the measured are
+  // finite differences, clipped to it); each at least 1e-3 of the largest reference span of
+  // that quantity over the joints
+  for (int qt = 0; qt < 4; ++qt) {
+    double widest = 0;
+    for (std::size_t j = 0; j < joints; ++j) {
+      const auto r = value_range({&cols[j * kCols + 2 * qt]});
+      if (r.first <= r.second) widest = std::max(widest, r.second - r.first);
+    }
+    for (std::size_t j = 0; j < joints; ++j) {
+      const auto* ref = &cols[j * kCols + 2 * qt];
+      const auto r = qt < 2 ? value_range({ref, &cols[j * kCols + 2 * qt + 1]}) : value_range({ref});
+      ranges[qt].push_back(padded_range(r, 1e-3 * widest));
+    }
   }
   const auto dev = tool_deviation_mm(run);
   const double T = info.move_duration;
   const double band_mm = 1e3 * info.band;
 
-  std::string script = std::string(kPreamble) + "set xlabel 't [s]'\n";
+  // time axes end where the recording does
+  const std::string time_axis = "set xrange [" + num(run.time.front()) + ":" + num(run.time.back()) + "]\n";
+  std::string script = std::string(kPreamble) + "set xlabel 't [s]'\n" + time_axis;
   // the recording, decimated, as one datablock
   script += "$run << EOD\n";
   for (std::size_t r : decimated(n, options.max_points)) {
@@ -220,15 +254,15 @@ Result<std::vector<std::string>> write_run_plots(const RunData& run, const PlotI
     const char* rad_unit;
     const char* m_unit;
     int col;  // offset of the reference column in a joint's block
-    const std::vector<std::pair<double, double>>* clip;
+    const std::vector<std::pair<double, double>>* range;
   };
   const Quantity quantities[] = {
-      {"q.png", "joint position: reference vs measured (dotted: end of the move)", "rad", "m", 0, nullptr},
-      {"qd.png", "joint velocity: reference vs measured", "rad/s", "m/s", 2, nullptr},
+      {"q.png", "joint position: reference vs measured (dotted: end of the move)", "rad", "m", 0, &ranges[0]},
+      {"qd.png", "joint velocity: reference vs measured", "rad/s", "m/s", 2, &ranges[1]},
       {"qdd.png", "joint acceleration: reference vs measured (finite differences of measured qd, clipped)", "rad/s^2",
-       "m/s^2", 4, &qdd_range},
+       "m/s^2", 4, &ranges[2]},
       {"jerk.png", "joint jerk: reference vs measured (second differences of measured qd, clipped)", "rad/s^3", "m/s^3",
-       6, &jerk_range},
+       6, &ranges[3]},
   };
   script += move_end;
   for (const auto& qt : quantities) {
@@ -237,11 +271,7 @@ Result<std::vector<std::string>> write_run_plots(const RunData& run, const PlotI
       const std::size_t ref_col = 2 + j * kCols + qt.col;  // gnuplot columns count from 1, t is 1
       script += "set title " + dq(name(j)) + "\nset ylabel " + dq(std::string(prismatic(j) ? qt.m_unit : qt.rad_unit)) +
                 "\n";
-      if (qt.clip) {
-        script += "set yrange [" + num((*qt.clip)[j].first) + ":" + num((*qt.clip)[j].second) + "]\n";
-      } else {
-        script += "set autoscale y\n";
-      }
+      script += "set yrange [" + num((*qt.range)[j].first) + ":" + num((*qt.range)[j].second) + "]\n";
       script += "plot $run using 1:" + std::to_string(ref_col) + " with lines lw 2 lc rgb '" + kReferenceColour +
                 "' title 'reference', '' using 1:" + std::to_string(ref_col + 1) + " with lines lw 1 lc rgb '" +
                 kMeasuredColour + "' title 'measured'\n";
@@ -264,6 +294,15 @@ Result<std::vector<std::string>> write_run_plots(const RunData& run, const PlotI
   for (std::size_t j = 0; j < joints; ++j) {
     const double limit = j < info.effort_limits.size() ? info.effort_limits[j] : INFINITY;
     script += "set title " + dq(name(j)) + "\nset ylabel " + dq(prismatic(j) ? "N" : "N m") + "\n";
+    // the limits inside the frame (on it they were invisible): 12 % beyond the larger of the
+    // limit and the peak
+    if (std::isfinite(limit)) {
+      const auto r = value_range({&cols[j * kCols + 9]});
+      const double top = 1.12 * std::max({limit, std::abs(r.first), std::abs(r.second)});
+      script += "set yrange [" + num(-top) + ":" + num(top) + "]\n";
+    } else {
+      script += "set autoscale y\n";
+    }
     script += "plot $run using 1:" + std::to_string(2 + j * kCols + 9) +
               " with lines lw 1 lc rgb '#1f77b4' title 'torque'";
     if (std::isfinite(limit)) {
@@ -273,13 +312,14 @@ Result<std::vector<std::string>> write_run_plots(const RunData& run, const PlotI
     script += "\n";
   }
   end_plot();
-  script += "unset arrow 1\n";
+  script += "unset arrow 1\nset autoscale y\n";
 
   // tool deviation in the hold window: linear up to 4 bands, then log
   begin_plot("tool_deviation.png", 2, 1,
              "tool deviation |tool - target| after the move (dashed: settling band" +
                  std::string(info.settling_time ? ", dotted: settled" : ", never settled") + ")");
-  script += "set xlabel 't - T [s]'\nset ylabel 'mm'\nset xrange [0:*]\n";
+  script += "set xlabel 't - T [s]'\nset ylabel 'mm'\nset xrange [0:" + num(std::max(run.time.back() - T, 1e-9)) +
+            "]\n";
   if (info.settling_time) {
     script += "set arrow 2 from " + num(*info.settling_time) + ", graph 0 to " + num(*info.settling_time) +
               ", graph 1 nohead dt 3 lw 2 lc rgb '#2ca02c'\n";
@@ -290,7 +330,7 @@ Result<std::vector<std::string>> write_run_plots(const RunData& run, const PlotI
   script += "plot $hold using 1:2 with lines lw 1.5 lc rgb '#1f77b4' title 'deviation', " + band_line + "\n";
   script += "set title 'log scale'\nset autoscale y\nset logscale y\n";
   script += "plot $hold using 1:3 with lines lw 1.5 lc rgb '#1f77b4' title 'deviation', " + band_line + "\n";
-  script += "unset logscale y\nunset arrow 2\nset autoscale x\n";
+  script += "unset logscale y\nunset arrow 2\n" + time_axis;
   end_plot();
 
   // the accelerometer over the run and the spectrum of its hold window
