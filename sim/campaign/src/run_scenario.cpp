@@ -780,7 +780,8 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
   // the recording's size, before anything is written: against the cap and the free space
   {
     const double rows = std::floor((traj->duration() + s.hold) / s.control_period) + 2;
-    const double bytes = rows * static_cast<double>(H5Recorder::row_bytes(robot->dof(), robot->dof()));
+    const double bytes = rows * static_cast<double>(H5Recorder::row_bytes(
+                                    robot->dof(), robot->dof(), static_cast<int>(robot->passive_joints().size())));
     const auto size_text = [](double b) {
       return b >= 1e9 ? format_value("%.3g GB", b / 1e9) : format_value("%.3g MB", b / 1e6);
     };
@@ -841,6 +842,10 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
   attrs.trajsim_version = kTrajsimVersion;
   attrs.joint_names = robot->joint_names();
   for (const auto& j : robot->joints()) attrs.joint_units.emplace_back(j.type == JointType::prismatic ? "m" : "rad");
+  for (const auto& p : robot->passive_joints()) {
+    attrs.passive_joint_names.push_back(p.name);
+    attrs.passive_joint_units.emplace_back(p.type == JointType::prismatic ? "m" : "rad");
+  }
   attrs.move_duration = traj->duration();
   H5RecorderOptions h5_options;
   h5_options.deflate_level = options.h5_deflate_level;

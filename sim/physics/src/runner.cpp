@@ -133,6 +133,8 @@ RunOutcome run_trajectory(const Robot& plant, const planners::JointTrajectory& t
   bool have_rest = false;
 
   std::vector<double> q_ref(n), qd_ref(n), qdd_ref(n), qddd_ref(n), qdd_ff(n), q(n), qd(n), tau(n), last_q_ref(n);
+  const auto& passive = plant.passive_joints();
+  std::vector<double> deflection(passive.size());
   std::vector<planners::State> next;
   const double control_period = config.control_every * config.timestep;
   bool saturated[64];
@@ -204,6 +206,7 @@ RunOutcome run_trajectory(const Robot& plant, const planners::JointTrajectory& t
   s.qd = qd;
   s.torque = tau;
   s.saturated = std::span<const bool>(saturated, n);
+  s.deflection = deflection;
   auto emit = [&] {
     for (SampleSink* sink : sinks) sink->add(s);
     ++out.samples;
@@ -237,6 +240,7 @@ RunOutcome run_trajectory(const Robot& plant, const planners::JointTrajectory& t
         q[i] = d->qpos[joints[i].qpos_adr];
         qd[i] = d->qvel[joints[i].dof_adr];
       }
+      for (size_t p = 0; p < passive.size(); ++p) deflection[p] = d->qpos[passive[p].qpos_adr];
       if (noisy) {
         // what the encoders read: the true state plus white noise
         for (size_t i = 0; i < n; ++i) {

@@ -209,6 +209,11 @@ constexpr std::array<DatasetSpec, kChannels> kDoubleSets = {{
 }};
 constexpr DatasetSpec kSaturatedSet = {"/saturated", Columns::actuators, "1",
                                        "1 where the actuator command was clipped at its limit, else 0 (uint8)"};
+// compliant robots only: one column per passive joint (RunAttributes::passive_joint_names)
+constexpr DatasetSpec kDeflectionSet = {
+    "/measured/deflection", Columns::joints, "rad or m",
+    "simulated position of each passive joint (a flexible joint's or link's spring): its deflection, one column "
+    "per passive joint in the order of the root attribute passive_joint_names"};
 constexpr std::array<const char*, 3> kGroups = {"/reference", "/measured", "/tool"};
 
 std::size_t column_count(Columns c, std::size_t joints, std::size_t actuators) {
@@ -305,7 +310,8 @@ struct H5Recorder::State {
   Handle file;
   std::array<Series<double>, kChannels> series;
   Series<std::uint8_t> saturated;
-  std::size_t joints = 0, actuators = 0;
+  Series<double> deflection;  // passive > 0 only
+  std::size_t joints = 0, actuators = 0, passive = 0;
   std::size_t rows = 0;      // samples added
   std::size_t written = 0;   // rows in the file
   std::size_t buffered = 0;  // rows in the buffers
@@ -319,6 +325,7 @@ struct H5Recorder::State {
       bool ok = true;
       for (auto& s : series) ok = ok && append_rows(s, written, buffered);
       ok = ok && append_rows(saturated, written, buffered);
+      if (passive > 0) ok = ok && append_rows(deflection, written, buffered);
       if (ok) {
         written += buffered;
       } else {
@@ -328,6 +335,7 @@ struct H5Recorder::State {
     // buffers keep their capacity: memory stays flat
     for (auto& s : series) s.buffer.clear();
     saturated.buffer.clear();
+    deflection.buffer.clear();
     buffered = 0;
   }
 };
@@ -346,6 +354,11 @@ Result<std::unique_ptr<H5Recorder>> H5Recorder::create(const std::string& final_
                                           std::to_string(joints) + " joints"});
     }
   }
+  if (attrs.passive_joint_units.size() != attrs.passive_joint_names.size()) {
+    return in_context(
+        final_path, Error{"passive_joint_units: " + std::to_string(attrs.passive_joint_units.size()) + " entries for " +
+                          std::to_string(attrs.passive_joint_names.size()) + " passive joints"});
+  }
   if (options.deflate_level < 0 || options.deflate_level > 9) {
     return in_context(final_path, invalid("deflate_level", options.deflate_level, "must be 0 (off) to 9"));
   }
@@ -353,6 +366,7 @@ Result<std::unique_ptr<H5Recorder>> H5Recorder::create(const std::string& final_
   auto st = std::make_unique<State>(final_path);
   st->joints = static_cast<std::size_t>(joints);
   st->actuators = static_cast<std::size_t>(actuators);
+  st->passive = attrs.passive_joint_names.size();
   const std::string& temp = st->target.temp_path();
 
   // create the temporary file ourselves first, exclusively and never through a link (HDF5
@@ -389,8 +403,10 @@ Result<std::unique_ptr<H5Recorder>> H5Recorder::create(const std::string& final_
   if (!write_double_attribute(file, "timestep", attrs.timestep)) {
     return h5_error(final_path, "cannot write attribute timestep");
   }
-  for (const auto& [name, values] :
-       {std::pair{"joint_names", &attrs.joint_names}, {"joint_units", &attrs.joint_units}}) {
+  for (const auto& [name, values] : {std::pair{"joint_names", &attrs.joint_names},
+                                     {"joint_units", &attrs.joint_units},
+                                     {"passive_joint_names", &attrs.passive_joint_names},
+                                     {"passive_joint_units", &attrs.passive_joint_units}}) {
     if (!values->empty() && !write_strings_attribute(file, name, *values)) {
       return h5_error(final_path, std::string("cannot write attribute ") + name);
     }
@@ -421,6 +437,10 @@ Result<std::unique_ptr<H5Recorder>> H5Recorder::create(const std::string& final_
   if (!create_dataset(file, kSaturatedSet, H5T_STD_U8LE, st->actuators, deflate_level, st->saturated)) {
     return h5_error(final_path, std::string("cannot create dataset ") + kSaturatedSet.path);
   }
+  if (st->passive > 0 &&
+      !create_dataset(file, kDeflectionSet, H5T_IEEE_F64LE, st->passive, deflate_level, st->deflection)) {
+    return h5_error(final_path, std::string("cannot create dataset ") + kDeflectionSet.path);
+  }
   return std::unique_ptr<H5Recorder>(new H5Recorder(std::move(st)));
 }
 
@@ -443,6 +463,7 @@ void H5Recorder::add(const Sample& s) {
   check(s.qd.size(), st.joints, "qd");
   check(s.torque.size(), st.actuators, "torque");
   check(s.saturated.size(), st.actuators, "saturated");
+  if (st.passive > 0) check(s.deflection.size(), st.passive, "deflection");
   ++st.rows;
   if (st.error) return;  // the file is already lost; keep memory flat
 
@@ -462,6 +483,7 @@ void H5Recorder::add(const Sample& s) {
   append(kTool, std::span<const double>(s.tool.data(), 3));
   append(kToolAcc, std::span<const double>(s.tool_acc.data(), 3));
   for (const bool b : s.saturated) st.saturated.buffer.push_back(b ? 1 : 0);
+  if (st.passive > 0) st.deflection.buffer.insert(st.deflection.buffer.end(), s.deflection.begin(), s.deflection.end());
   if (++st.buffered == kH5ChunkRows) st.flush();
 }
 
@@ -483,6 +505,7 @@ Result<AtomicPath> H5Recorder::close() {
     bool closed = true;
     for (auto& s : st.series) closed = s.dataset.close() && closed;
     closed = st.saturated.dataset.close() && closed;
+    if (st.passive > 0) closed = st.deflection.dataset.close() && closed;
     closed = st.file.close() && closed;
     if (!closed && !st.error) st.error = h5_error(st.target.final_path(), "cannot close");
   }
@@ -495,7 +518,7 @@ Result<AtomicPath> H5Recorder::close() {
 
 std::size_t H5Recorder::rows() const { return state_->rows; }
 
-std::size_t H5Recorder::row_bytes(int joints, int actuators) {
+std::size_t H5Recorder::row_bytes(int joints, int actuators, int passive) {
   std::size_t doubles = 0;
   for (const auto& spec : kDoubleSets) {
     doubles += spec.columns == Columns::none     ? 1
@@ -503,11 +526,13 @@ std::size_t H5Recorder::row_bytes(int joints, int actuators) {
                : spec.columns == Columns::xyz    ? 3
                                                  : static_cast<std::size_t>(actuators);
   }
+  doubles += static_cast<std::size_t>(passive);
   return doubles * sizeof(double) + static_cast<std::size_t>(actuators) * sizeof(std::uint8_t);
 }
 
 std::size_t H5Recorder::buffer_capacity_bytes() const {
-  std::size_t bytes = state_->saturated.buffer.capacity() * sizeof(std::uint8_t);
+  std::size_t bytes = state_->saturated.buffer.capacity() * sizeof(std::uint8_t) +
+                      state_->deflection.buffer.capacity() * sizeof(double);
   for (const auto& s : state_->series) bytes += s.buffer.capacity() * sizeof(double);
   return bytes;
 }
@@ -641,6 +666,11 @@ std::optional<Error> check_shapes(const RunData& d, const std::string& path) {
   if (d.saturated.cols != 0 && (d.saturated.rows != n || d.saturated.cols != actuators)) {
     return Error{path + ": /saturated must have the shape of /torque"};
   }
+  if (d.deflection.cols != 0 &&
+      (d.deflection.rows != n ||
+       (!d.attributes.passive_joint_names.empty() && d.deflection.cols != d.attributes.passive_joint_names.size()))) {
+    return Error{path + ": /measured/deflection must have N rows and one column per passive joint"};
+  }
   return std::nullopt;
 }
 
@@ -671,8 +701,10 @@ Result<RunData> read_run_h5(const std::string& path) {
   if (!timestep) return timestep.error();
   d.attributes.timestep = *timestep;
   // (files before them have neither)
-  for (const auto& [name, values] :
-       {std::pair{"joint_names", &d.attributes.joint_names}, {"joint_units", &d.attributes.joint_units}}) {
+  for (const auto& [name, values] : {std::pair{"joint_names", &d.attributes.joint_names},
+                                     {"joint_units", &d.attributes.joint_units},
+                                     {"passive_joint_names", &d.attributes.passive_joint_names},
+                                     {"passive_joint_units", &d.attributes.passive_joint_units}}) {
     if (H5Aexists(f, name) <= 0) continue;
     auto v = read_strings_attribute(f, name, path);
     if (!v) return v.error();
@@ -695,6 +727,9 @@ Result<RunData> read_run_h5(const std::string& path) {
   d.time = std::move(time.values);
   if (H5Lexists(f, "saturated", H5P_DEFAULT) > 0) {
     if (auto e = read_dataset(f, kSaturatedSet, H5T_NATIVE_UINT8, path, d.saturated, d.units)) return *e;
+  }
+  if (H5Lexists(f, "measured/deflection", H5P_DEFAULT) > 0) {
+    if (auto e = read_dataset(f, kDeflectionSet, H5T_NATIVE_DOUBLE, path, d.deflection, d.units)) return *e;
   }
   if (auto e = check_shapes(d, path)) return *e;
   return d;

@@ -229,6 +229,28 @@ Result<std::vector<std::string>> write_run_plots(const RunData& run, const PlotI
     if (picked.empty()) script += "0 NaN NaN\n";
   }
   script += "EOD\n";
+  // a compliant robot's springs: t, each deflection [mrad or mm], each joint's link side [rad or m]
+  // (q + sign * deflection of the spring in series, NaN without one)
+  const std::size_t springs = run.deflection.rows == n ? run.deflection.cols : 0;
+  const auto series = [&](std::size_t j) -> std::pair<int, double> {
+    if (springs == 0 || j >= info.series_spring.size()) return {-1, 0.0};
+    const auto sp = info.series_spring[j];
+    return sp.first >= 0 && static_cast<std::size_t>(sp.first) < springs ? sp : std::pair<int, double>{-1, 0.0};
+  };
+  if (springs > 0) {
+    script += "$springs << EOD\n";
+    for (std::size_t r : decimated(n, options.max_points)) {
+      script += num(run.time[r]);
+      for (std::size_t p = 0; p < springs; ++p) script += " " + num(1e3 * run.deflection(r, p));
+      for (std::size_t j = 0; j < joints; ++j) {
+        const auto [p, sign] = series(j);
+        script += " " + (p < 0 ? std::string("NaN")
+                               : num(run.q(r, j) + sign * run.deflection(r, static_cast<std::size_t>(p))));
+      }
+      script += "\n";
+    }
+    script += "EOD\n";
+  }
 
   const int layout_cols = joints <= 3 ? 1 : 2;
   const int layout_rows = static_cast<int>((joints + layout_cols - 1) / layout_cols);
@@ -257,7 +279,10 @@ Result<std::vector<std::string>> write_run_plots(const RunData& run, const PlotI
     const std::vector<std::pair<double, double>>* range;
   };
   const Quantity quantities[] = {
-      {"q.png", "joint position: reference vs measured (dotted: end of the move)", "rad", "m", 0, &ranges[0]},
+      {"q.png",
+       springs > 0 ? "joint position: reference vs measured, motor side and link side (dotted: end of the move)"
+                   : "joint position: reference vs measured (dotted: end of the move)",
+       "rad", "m", 0, &ranges[0]},
       {"qd.png", "joint velocity: reference vs measured", "rad/s", "m/s", 2, &ranges[1]},
       {"qdd.png", "joint acceleration: reference vs measured (finite differences of measured qd, clipped)", "rad/s^2",
        "m/s^2", 4, &ranges[2]},
@@ -272,9 +297,15 @@ Result<std::vector<std::string>> write_run_plots(const RunData& run, const PlotI
       script += "set title " + dq(name(j)) + "\nset ylabel " + dq(std::string(prismatic(j) ? qt.m_unit : qt.rad_unit)) +
                 "\n";
       script += "set yrange [" + num((*qt.range)[j].first) + ":" + num((*qt.range)[j].second) + "]\n";
+      const bool link_side = qt.col == 0 && series(j).first >= 0;
       script += "plot $run using 1:" + std::to_string(ref_col) + " with lines lw 2 lc rgb '" + kReferenceColour +
                 "' title 'reference', '' using 1:" + std::to_string(ref_col + 1) + " with lines lw 1 lc rgb '" +
-                kMeasuredColour + "' title 'measured'\n";
+                kMeasuredColour + "' title " + (link_side ? "'motor side'" : "'measured'");
+      if (link_side) {
+        script += ", $springs using 1:" + std::to_string(2 + springs + j) +
+                  " with lines lw 1 dt 2 lc rgb '#7570b3' title 'link side'";
+      }
+      script += "\n";
     }
     end_plot();
   }
@@ -312,6 +343,22 @@ Result<std::vector<std::string>> write_run_plots(const RunData& run, const PlotI
     script += "\n";
   }
   end_plot();
+
+  // a compliant robot's springs
+  if (springs > 0) {
+    const int cols_ = springs <= 3 ? 1 : 2;
+    const int rows_ = static_cast<int>((springs + cols_ - 1) / cols_);
+    begin_plot("deflection.png", rows_, cols_, "spring deflection of the passive joints (dotted: end of the move)");
+    script += "set autoscale y\n";
+    for (std::size_t p = 0; p < springs; ++p) {
+      const bool prism = p < info.passive_prismatic.size() && info.passive_prismatic[p];
+      const std::string label = p < info.passive_names.size() ? info.passive_names[p] : "passive " + std::to_string(p);
+      script += "set title " + dq(label) + "\nset ylabel " + dq(prism ? "mm" : "mrad") + "\n";
+      script += "plot $springs using 1:" + std::to_string(2 + p) +
+                " with lines lw 1 lc rgb '#7570b3' title 'deflection'\n";
+    }
+    end_plot();
+  }
   script += "unset arrow 1\nset autoscale y\n";
 
   // tool deviation in the hold window: linear up to 4 bands, then log

@@ -39,8 +39,8 @@ constexpr Rgba kMeasuredRgba = {0.9f, 0.3f, 0.0f, 1.0f};
 // poses sampled per run when fitting the automatic camera
 constexpr std::size_t kFitPoses = 200;
 // plot files of a run, in report order (plots.hpp)
-constexpr const char* kRunPlots[] = {"tool_deviation.png", "q.png",     "qd.png",    "qdd.png",
-                                     "jerk.png",           "error.png", "torque.png"};
+constexpr const char* kRunPlots[] = {"tool_deviation.png", "q.png",     "qd.png",     "qdd.png",
+                                     "jerk.png",           "error.png", "torque.png", "deflection.png"};
 
 std::string where(const Scenario& s) { return s.path.empty() ? s.name : s.path; }
 
@@ -198,13 +198,19 @@ class RecordedRun {
     return i;
   }
 
-  // the full qpos of sample i: the controlled joints as recorded; passive joints at
-  // their static deflection (run.h5 records the motor side only)
+  // the full qpos of sample i: the controlled joints as recorded; passive joints as recorded
+  // (run.h5's /measured/deflection), or at their static deflection in files without it
   const std::vector<double>& qpos(std::size_t i) {
     const mjModel* m = plant_.model();
     qpos_.assign(m->qpos0, m->qpos0 + m->nq);
     q_.resize(plant_.dof());
     for (int j = 0; j < plant_.dof(); ++j) q_[j] = run_.q(i, j);
+    const auto& passive = plant_.passive_joints();
+    if (!passive.empty() && run_.deflection.rows == run_.rows() && run_.deflection.cols == passive.size()) {
+      for (int j = 0; j < plant_.dof(); ++j) qpos_[plant_.joints()[j].qpos_adr] = q_[j];
+      for (std::size_t p = 0; p < passive.size(); ++p) qpos_[passive[p].qpos_adr] = run_.deflection(i, p);
+      return qpos_;
+    }
     if (rest_) {
       if (!rest_->set(q_)) {
         std::copy(rest_->data()->qpos, rest_->data()->qpos + m->nq, qpos_.begin());
@@ -430,6 +436,32 @@ class FramesDir {
   bool committed_ = false;
 };
 
+// per controlled joint, the passive joint in series with it: of the same type, in a child
+// body of the joint's, on a parallel axis (at qpos0); the sign of its axis against the
+// joint's; -1 when there is none (a rigid joint, or a flexible link's spring elsewhere)
+std::vector<std::pair<int, double>> series_springs(const Robot& plant) {
+  const mjModel* m = plant.model();
+  DataPtr d = plant.make_data();
+  mj_kinematics(m, d.get());
+  std::vector<std::pair<int, double>> out;
+  for (const auto& j : plant.joints()) {
+    std::pair<int, double> found{-1, 0.0};
+    const auto& passive = plant.passive_joints();
+    for (std::size_t p = 0; p < passive.size(); ++p) {
+      const int jp = passive[p].joint_id;
+      if (passive[p].type != j.type || m->body_parentid[m->jnt_bodyid[jp]] != m->jnt_bodyid[j.joint_id]) continue;
+      const Eigen::Map<const Eigen::Vector3d> a(d->xaxis + 3 * j.joint_id), b(d->xaxis + 3 * jp);
+      const double c = a.dot(b);
+      if (std::abs(std::abs(c) - 1) < 1e-9) {
+        found = {static_cast<int>(p), c > 0 ? 1.0 : -1.0};
+        break;
+      }
+    }
+    out.push_back(found);
+  }
+  return out;
+}
+
 PlotInfo plot_info(const Scenario& s, const Robot& plant, const RecordedRun& run) {
   PlotInfo info;
   info.title = s.name + " / " + run.label() + " / " + run.data().attributes.controller;
@@ -438,6 +470,11 @@ PlotInfo plot_info(const Scenario& s, const Robot& plant, const RecordedRun& run
     info.prismatic.push_back(j.type == JointType::prismatic);
     info.effort_limits.push_back(j.effort_limit);
   }
+  for (const auto& p : plant.passive_joints()) {
+    info.passive_names.push_back(p.name);
+    info.passive_prismatic.push_back(p.type == JointType::prismatic);
+  }
+  info.series_spring = series_springs(plant);
   info.move_duration = run.move_duration();
   info.band = s.band;
   if (run.summary()) {

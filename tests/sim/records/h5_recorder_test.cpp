@@ -212,6 +212,48 @@ TEST_F(H5RecorderTest, JointNamesUnitsAndTheMoveDurationRoundTrip) {
   EXPECT_EQ(bad.error().message, path("bad.h5") + ": joint_names: 5 entries for 6 joints");
 }
 
+// a compliant robot's springs: /measured/deflection, one column per passive joint, with their
+// names and units; a rigid robot's file has neither (and reads as 0 x 0)
+TEST_F(H5RecorderTest, PassiveJointDeflectionsRoundTrip) {
+  const Synthetic want;
+  RunAttributes a = test_attributes();
+  a.passive_joint_names = {"shoulder_spring", "elbow_spring"};
+  a.passive_joint_units = {"rad", "rad"};
+  std::vector<double> deflection;
+  for (std::size_t i = 0; i < want.rows; ++i) {
+    deflection.push_back(1e-4 * std::sin(0.01 * static_cast<double>(i)));
+    deflection.push_back(-2e-5 * static_cast<double>(i));
+  }
+  {
+    auto r = H5Recorder::create(path("flex.h5"), a, kJoints, kActuators);
+    ASSERT_TRUE(r) << r.error().message;
+    std::unique_ptr<bool[]> bools;
+    for (std::size_t i = 0; i < want.rows; ++i) {
+      Sample s = want.sample(i, bools);
+      s.deflection = std::span<const double>(deflection.data() + 2 * i, 2);
+      (*r)->add(s);
+    }
+    ASSERT_FALSE((*r)->finish());
+  }
+  const RunData got = read_or_fail("flex.h5");
+  EXPECT_EQ(got.attributes, a);
+  ASSERT_EQ(got.deflection.rows, want.rows);
+  ASSERT_EQ(got.deflection.cols, 2u);
+  EXPECT_EQ(got.deflection.values, deflection);  // bit for bit
+  EXPECT_EQ(got.units.at("/measured/deflection"), "rad or m");
+  record("rigid.h5", want);
+  EXPECT_EQ(read_or_fail("rigid.h5").deflection.cols, 0u);
+  // a sample without them, or names without units, is a programmer's or a caller's error
+  auto r = H5Recorder::create(path("flex2.h5"), a, kJoints, kActuators);
+  ASSERT_TRUE(r);
+  std::unique_ptr<bool[]> bools;
+  EXPECT_THROW((*r)->add(want.sample(0, bools)), std::invalid_argument);
+  a.passive_joint_units.pop_back();
+  auto bad = H5Recorder::create(path("bad.h5"), a, kJoints, kActuators);
+  ASSERT_FALSE(bad);
+  EXPECT_EQ(bad.error().message, path("bad.h5") + ": passive_joint_units: 1 entries for 2 passive joints");
+}
+
 TEST_F(H5RecorderTest, RoundTripsEveryDatasetBitExact) {
   const Synthetic want;
   record("run.h5", want);

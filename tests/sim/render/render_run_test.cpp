@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -85,6 +87,39 @@ TEST(RenderRunTest, RenderRunWritesAVideoAndFramesOfTheWholeRun) {
   for (const auto& e : fs::directory_iterator(dir)) {
     EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
   }
+}
+
+// a compliant robot: run.h5 records each spring's deflection, and the plots gain
+// deflection.png (and q.png the link side). The SCARA's springs are hinges about the vertical,
+// so gravity loads none of them: the run starts at rest with every deflection exactly 0, and
+// the move then winds them up
+TEST(RenderRunTest, ACompliantRunRecordsAndPlotsItsSpringDeflections) {
+  REQUIRE_PROGRAM("gnuplot");
+  auto s = load_scenario(source_dir() + "/scenarios/scara_p2p.yaml").value();
+  s.robot = source_dir() + "/models/scara/scara_flex.xml";
+  s.hold = 0.2;
+  const std::string dir = temp_dir("flex");
+  auto report = run_scenario(s, "quintic", dir);
+  ASSERT_TRUE(report) << report.error().message;
+  const auto run = read_run_h5(dir + "/run.h5").value();
+  EXPECT_EQ(run.attributes.passive_joint_names, (std::vector<std::string>{"shoulder_spring", "elbow_spring"}));
+  EXPECT_EQ(run.attributes.passive_joint_units, (std::vector<std::string>{"rad", "rad"}));
+  ASSERT_EQ(run.deflection.rows, run.rows());
+  ASSERT_EQ(run.deflection.cols, 2u);
+  double peak = 0;
+  for (std::size_t p = 0; p < 2; ++p) {
+    EXPECT_EQ(run.deflection(0, p), 0.0) << p;
+    for (std::size_t r = 0; r < run.rows(); ++r) peak = std::max(peak, std::abs(run.deflection(r, p)));
+  }
+  std::printf("SCARA flex, quintic: largest spring deflection %.3g rad\n", peak);
+  EXPECT_GT(peak, 1e-6);
+  RenderOptions o;
+  o.video = false;
+  o.quiet = true;
+  auto out = render_run(s, dir, o);
+  ASSERT_TRUE(out) << out.error().message;
+  EXPECT_EQ(out->plots.size(), 9u);
+  EXPECT_TRUE(fs::exists(dir + "/plots/deflection.png"));
 }
 
 }  // namespace

@@ -18,9 +18,12 @@ struct Sample {
   std::span<const double> qddd_ref;  //!< reference jerk
   /// measured position: the true state (what the encoders read, but for a scenario's sensor noise)
   std::span<const double> q;
-  std::span<const double> qd;                          //!< measured velocity, likewise the true state
-  std::span<const double> torque;                      //!< applied actuator torque, after saturation
-  std::span<const bool> saturated;                     //!< per actuator: the command was clipped at its limit
+  std::span<const double> qd;       //!< measured velocity, likewise the true state
+  std::span<const double> torque;   //!< applied actuator torque, after saturation
+  std::span<const bool> saturated;  //!< per actuator: the command was clipped at its limit
+  /// The passive joints' positions, their springs' deflection (Robot::passive_joints() order,
+  /// [rad] or [m]); empty for a rigid robot
+  std::span<const double> deflection;
   Eigen::Vector3d tool_ref = Eigen::Vector3d::Zero();  //!< tool position the reference implies [m]
   Eigen::Vector3d tool = Eigen::Vector3d::Zero();      //!< simulated tool position [m]
   /// The tool's accelerometer: the tool site's proper acceleration (gravity included, as

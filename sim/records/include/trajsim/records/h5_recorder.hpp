@@ -15,12 +15,15 @@
 //   /tool/measured       N × 3        "m"
 //   /tool/acceleration   N × 3        "m/s^2"  (the tool's accelerometer: proper acceleration,
 //                                              gravity included, in the tool site's frame)
+//   /measured/deflection N × passive  "rad or m" (compliant robots only: each passive joint's
+//                                              position, its spring's deflection)
 //
 // Each dataset carries string attributes "units" (as above) and "description".
 // Root attributes (see RunAttributes): scenario, profile, controller, gains,
 // mujoco_version, trajsim_version (UTF-8 variable-length strings), timestep
 // (float64, [s]), and when given joint_names, joint_units (1-D arrays of UTF-8
-// strings, one per joint column: "rad" or "m") and move_duration (float64, [s]).
+// strings, one per joint column: "rad" or "m"), passive_joint_names, passive_joint_units
+// (one per column of /measured/deflection) and move_duration (float64, [s]).
 //
 // Datasets are chunked kH5ChunkRows rows at a time and extendible (maximum
 // rows unlimited); compression is optional (H5RecorderOptions). The file uses
@@ -58,6 +61,10 @@ struct RunAttributes {
   /// joint's position unit, "rad" (revolute) or "m" (prismatic): the unit of its column in
   /// every joint dataset (velocity: per s, ...). Empty in files written before them.
   std::vector<std::string> joint_names, joint_units;
+  /// A compliant robot's passive joints (their springs), in Robot::passive_joints() order, and
+  /// each one's unit ("rad" or "m"): the columns of /measured/deflection. Empty for a rigid
+  /// robot (no such dataset) and in files written before them.
+  std::vector<std::string> passive_joint_names, passive_joint_units;
   /// The move's duration T [s] (the rows after it are the hold window); unset in older files.
   std::optional<double> move_duration;
 
@@ -111,7 +118,7 @@ class H5Recorder final : public SampleSink {
 
   /// The bytes one row takes in run.h5 (uncompressed data; HDF5's own overhead aside), for
   /// estimating a run's file before it is written.
-  static std::size_t row_bytes(int joints, int actuators);
+  static std::size_t row_bytes(int joints, int actuators, int passive = 0);
 
   /// Samples added so far.
   std::size_t rows() const;
@@ -147,6 +154,7 @@ struct RunData {
   Table<std::uint8_t> saturated;                   //!< /saturated; 0 × 0 if the file has none
   Table<double> tool_ref, tool;                    //!< /tool/{reference,measured} [m]
   Table<double> tool_acc;                          //!< /tool/acceleration [m/s^2], tool frame
+  Table<double> deflection;                        //!< /measured/deflection; 0 × 0 if the file has none
   std::map<std::string, std::string> units;        //!< "units" attribute by dataset path, e.g. "/time" → "s"
 
   std::size_t rows() const { return time.size(); }

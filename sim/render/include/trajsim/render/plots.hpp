@@ -9,8 +9,11 @@
 //                                   measured qd, clipped to 1.5x the range of the
 //                                   reference (differencing amplifies the steps
 //                                   of a sampled controller)
+//                                   (a compliant robot's q.png: the motor side and the
+//                                   link side, q + the spring in series, dashed)
 //   error.png                       q_ref - q per joint
 //   torque.png                      applied torque per actuator, limits dashed
+//   deflection.png                  compliant robots: each spring's deflection [mrad, mm]
 //   tool_deviation.png              |tool - tool reference| in the hold window:
 //                                   linear up to 4x the band, and log scale
 //   tool_acceleration.png           the tool's accelerometer (/tool/acceleration, tool
@@ -44,6 +47,14 @@ struct PlotInfo {
   double band = 1e-4;                    //!< settling band [m]
   std::optional<double> settling_time;   //!< from T [s], when settled
   std::vector<double> mode_frequencies;  //!< closed-loop modes at the goal [Hz], marked on the spectrum
+  /// A compliant robot's passive joints (the columns of RunData::deflection): names, and [m]
+  /// rather than [rad]; with a deflection recorded, deflection.png shows them.
+  std::vector<std::string> passive_names;
+  std::vector<bool> passive_prismatic;
+  /// Per controlled joint, the passive joint in series with it (a flexible joint's spring,
+  /// on its axis) and the sign of its axis against the joint's, or -1: q.png then draws the
+  /// link side, q + sign * deflection, beside the motor side.
+  std::vector<std::pair<int, double>> series_spring;
 };
 
 /// Image sizes and density.
