@@ -31,6 +31,13 @@ std::array<T, P + 1> basis_functions(const Knot& u, int s, const T& t) {
   return n;
 }
 
+/// The via times of intervals h: 0, h_0, h_0 + h_1, ... (n + 1 of them).
+inline std::vector<double> times_of(const std::vector<double>& h) {
+  std::vector<double> t(h.size() + 1, 0.0);
+  for (size_t i = 0; i < h.size(); ++i) t[i + 1] = t[i] + h[i];
+  return t;
+}
+
 /// The interpolating spline, unchecked: times increasing from 0 (n + 1 of them),
 /// points (n + 1) x joints, start / end 3 x joints (rows v, a, j).
 BSpline5 solve_bspline5(const std::vector<double>& times, const Eigen::MatrixXd& points, const Eigen::MatrixXd& start,

@@ -189,9 +189,7 @@ std::vector<Hyper> row_coefficients(int kind, int index, int n, const std::funct
 std::vector<double> LiftedNlp::lift(const std::vector<double>& h) const {
   std::vector<double> x(static_cast<size_t>(variables()), 0.0);
   std::copy(h.begin(), h.end(), x.begin());
-  std::vector<double> t(h.size() + 1, 0.0);
-  for (size_t i = 0; i < h.size(); ++i) t[i + 1] = t[i] + h[i];
-  const BSpline5 s = solve_bspline5(t, p_.points, p_.start, p_.end);
+  const BSpline5 s = solve_bspline5(times_of(h), p_.points, p_.start, p_.end);
   for (int order = 0; order <= 3; ++order) {
     const Eigen::MatrixXd d = s.derivative_control_points(order);
     for (int j = 0; j < joints_; ++j) {

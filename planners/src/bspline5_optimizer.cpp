@@ -47,11 +47,7 @@ struct Problem {
   size_t intervals() const { return static_cast<size_t>(points.rows()) - 1; }
 };
 
-std::vector<double> times_of(const std::vector<double>& h) {
-  std::vector<double> t(h.size() + 1, 0.0);
-  for (size_t i = 0; i < h.size(); ++i) t[i + 1] = t[i] + h[i];
-  return t;
-}
+using detail::times_of;
 
 // The first and last control point of each derivative are the end conditions themselves
 // (the knots are clamped: V_0 = v(0), A_0 = a(0), ...), fixed whatever h is and checked

@@ -55,12 +55,6 @@ std::vector<double> random_intervals(std::mt19937_64& rng, int n) {
   return h;
 }
 
-std::vector<double> times_of(const std::vector<double>& h) {
-  std::vector<double> t(h.size() + 1, 0.0);
-  for (size_t i = 0; i < h.size(); ++i) t[i + 1] = t[i] + h[i];
-  return t;
-}
-
 // the sizes tried: one interval (the knots at its thirds), two, three (the end knots' special
 // cases overlap), and longer paths
 const int kSizes[] = {1, 2, 3, 4, 7, 12};
