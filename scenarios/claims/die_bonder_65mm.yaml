@@ -17,13 +17,13 @@
 #                of t_j with 2 jmax t_j^3 = 0.065 m, t_j = (0.065/160)^(1/3) = 0.07406 s,
 #                T = 4 t_j = 0.29625 s (not 0.21 s); peak |v| 0.439 m/s, |a| 5.92 m/s^2
 # Independent prediction (a damped-oscillator RK4 integration at 2 us of the closed-form
-# base accelerations, written for this file, outside trajsim): tool overshoot after the
+# base accelerations, written for this file, outside trajsim): peak tool deviation after the
 # move 0.260 mm (trapezoidal) and 0.0162 mm (scurve); within 10 um after 0.682 s and
 # 0.100 s. (At zeta w T ~ 0.7 the undamped residual formula of
 # validation/oscillator.yaml is no guide: it gives 165 um and 27 um.)
 #
 # Measured here (trajsim compare, RK4 at 0.2 ms):
-#   profile      move [s]  settling [s]  cycle [s]  overshoot [mm]
+#   profile      move [s]  settling [s]  cycle [s]  peak dev. [mm]
 #   trapezoidal  0.1479    0.6821        0.8300     0.259
 #   scurve       0.2963    0.1008        0.3970     0.0158
 # The S-curve does take longer to move (2.0x, not 1.17x) and settles 85% sooner (not in

@@ -21,7 +21,8 @@ checks:
     profile: quintic
     min: 0.0005
     max: 0.0012             # measured 0.82 mm; x1.5
-  # but the residual vibration still depends on the profile (measured 0.0138 vs 0.222 mm)
+  # but the residual vibration still depends on the profile (measured from the arrival on:
+  # 0.0138 vs 0.0986 mm)
   - compare: settling.residual_pp
     lower: septic
     than: trapezoidal

@@ -19,6 +19,7 @@
 #include "trajsim/campaign/compare.hpp"
 #include "trajsim/campaign/parallel_sweep.hpp"
 #include "trajsim/campaign/pareto.hpp"
+#include "trajsim/records/results_table.hpp"
 #include "trajsim/render/render_run.hpp"
 
 namespace trajsim::cli {
@@ -203,7 +204,9 @@ std::function<int()> add_compare_command(CLI::App& app) {
       "DIR/runs/<run>/{run.h5,summary.json}, DIR/sweep.{csv,json,md}, and per value the comparison\n"
       "DIR/KEY=V/ (comparison.{json,csv,md}, <profile>/ linked to its run). Not with --render.\n"
       "SIGINT/SIGTERM stops the run in flight or the rendering and removes what was begun.\n"
-      "Exit status: 0 ran, 1 rendering failed (the tables are complete), 2 bad input, 130 interrupted.");
+      "Exit status: 0 ran, 1 rendering failed (the tables are complete), 2 bad input, 130 interrupted."
+      "\n\nThe hold window's figures (every column: trajsim metrics):\n" +
+      sim::definitions_text(sim::result_tables::hold_window));
   cmd->add_option("scenario", o->scenario, "scenario YAML file")->required();
   cmd->add_option("--profiles,--profile", o->profiles,
                   "comma list (default: cubic,quintic,septic,trapezoidal,scurve; path scenarios: "

@@ -33,6 +33,7 @@
 #include "check_command.hpp"
 #include "compare_command.hpp"
 #include "merge_command.hpp"
+#include "metrics_command.hpp"
 #include "run_command.hpp"
 #include "sweep_command.hpp"
 #include "map_command.hpp"
@@ -173,6 +174,7 @@ int main(int argc, char** argv) {
   commands["map"] = trajsim::cli::add_map_command(app);
   commands["residual"] = trajsim::cli::add_residual_command(app);
   commands["tune"] = trajsim::cli::add_tune_command(app);
+  commands["metrics"] = trajsim::cli::add_metrics_command(app);
 #endif
 
   try {

@@ -12,6 +12,7 @@
 #include "trajsim/io/text.hpp"
 #include "trajsim/render/render_run.hpp"
 #include "trajsim/campaign/run_scenario.hpp"
+#include "trajsim/records/results_table.hpp"
 
 namespace trajsim::cli {
 namespace {
@@ -53,6 +54,27 @@ std::string list_text(const std::vector<double>& v, double scale, const char* fm
   return s;
 }
 
+// one row per joint, named, each value in its joint's unit: tracking max error, peak torque / limit
+std::string joint_table(const sim::Summary& s) {
+  const std::size_t n = s.tracking.joint_max.size();
+  auto name = [&](std::size_t i) {
+    return s.joints && i < s.joints->names.size() ? s.joints->names[i] : "joint " + std::to_string(i);
+  };
+  int width = 5;
+  for (std::size_t i = 0; i < n; ++i) width = std::max(width, static_cast<int>(name(i).size()));
+  char line[256];
+  std::snprintf(line, sizeof line, "  %-*s  tracking max err  peak torque / limit\n", width, "joint");
+  std::string t = line;
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool prismatic = s.joints && i < s.joints->units.size() && s.joints->units[i] == "m";
+    const double fraction = i < s.torque.peak_fraction.size() ? s.torque.peak_fraction[i] : 0.0;
+    std::snprintf(line, sizeof line, "  %-*s  %11.4g %-4s  %.2f\n", width, name(i).c_str(),
+                  s.tracking.joint_max[i] * 1e3, prismatic ? "mm" : "mrad", fraction);
+    t += line;
+  }
+  return t;
+}
+
 int run_run(const RunOptions& o) {
   serve_large_blocks_from_the_heap();  // the bspline5 optimizer's MUMPS workspace
   auto scenario = sim::load_scenario(o.scenario);
@@ -79,17 +101,24 @@ int run_run(const RunOptions& o) {
     std::printf("  move %.4f s, ended at %.4f s (during the move), simulated at %.1f x real time\n", s.duration,
                 report->simulated_s, report->simulated_s / std::max(report->wall_s, 1e-9));
   }
-  std::printf("  tracking max [mrad or mm] %s   tool max %.4g mm\n",
-              list_text(s.tracking.joint_max, 1e3, "%.3g").c_str(), s.tracking.tool_max * 1e3);
-  std::printf("  torque peak / limit         %s   saturated %.3g s   energy %.4g J\n",
-              list_text(s.torque.peak_fraction, 1, "%.2f").c_str(), s.torque.saturated_time, s.torque.energy);
+  std::printf("  tool max error %.4g mm over the move   saturated %.3g s   energy %.4g J\n", s.tracking.tool_max * 1e3,
+              s.torque.saturated_time, s.torque.energy);
+  std::printf("%s", joint_table(s).c_str());
   if (s.settling.settled) {
     std::printf("  settled within %.3g mm after %.4g s", s.settling.band * 1e3, *s.settling.time);
   } else {
     std::printf("  NOT settled within %.3g mm in the hold window", s.settling.band * 1e3);
   }
-  std::printf("   overshoot %.4g mm   residual p-p %.4g mm", s.settling.overshoot * 1e3, s.settling.residual_pp * 1e3);
+  // the hold window's figures (trajsim metrics defines each)
+  if (s.settling.arrival) {
+    std::printf("\n  hold window: arrival after %.4g s, then overshoot %.4g mm, residual p-p %.4g mm",
+                *s.settling.arrival, s.settling.overshoot * 1e3, s.settling.residual_pp * 1e3);
+  } else {
+    std::printf("\n  hold window: no arrival");
+  }
   if (s.settling.frequency) std::printf(" at %.3g Hz", *s.settling.frequency);
+  std::printf("\n               peak dev. %.4g mm (the lag at T included), offset %.4g mm",
+              s.settling.peak_deviation * 1e3, s.settling.offset * 1e3);
   if (s.path) {
     std::printf("\n  path: %d via points, deviation from the curve max %.4g mm, RMS %.4g mm (reference max %.4g mm)",
                 s.path->via_points, s.path->max_deviation * 1e3, s.path->rms_deviation * 1e3,
@@ -155,7 +184,9 @@ std::function<int()> add_run_command(CLI::App& app) {
       "0.1 %: a samples trajectory, LSPB at the bspline5 times; jmax not for trapezoidal, lspb, topp);\n"
       "--strict exits 1 on any flag.\n"
       "Exit status: 0 ran (see ok and the verdict), 1 rendering failed (the run's files are\n"
-      "complete) or --strict and a flag, 2 bad input, 130 interrupted.");
+      "complete) or --strict and a flag, 2 bad input, 130 interrupted."
+      "\n\nThe hold window's figures (every column: trajsim metrics):\n" +
+      sim::definitions_text(sim::result_tables::hold_window));
   run->add_option("scenario", o->scenario, "scenario YAML file")->required();
   run->add_option("--profile,--profiles", o->profile,
                   "profile to run instead of the scenario's (cubic quintic septic trapezoidal scurve; "

@@ -45,7 +45,8 @@ TEST(CompareCommandTest, CompareWritesTheTables) {
   const std::string csv = read(out + "/comparison.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "profile,ok,move_time [s],settling_time [s],cycle_time [s],settled,overshoot [m],residual_pp [m],"
-            "frequency [Hz],tool_rms [m],tool_max [m],peak_fraction_max [1],saturated_time [s],energy [J]");
+            "frequency [Hz],tool_rms [m],tool_max [m],peak_fraction_max [1],saturated_time [s],energy [J],"
+            "arrival [s],peak_deviation [m],offset [m]");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
   EXPECT_NE(read(out + "/comparison.md").find("| scurve |"), std::string::npos);
 }
@@ -67,7 +68,7 @@ TEST(CompareCommandTest, OmegaCompareWritesTheTablesAndThePareto) {
   EXPECT_LT(j["runs"][3]["move_time"].get<double>(), j["runs"][2]["move_time"].get<double>());
   const std::string csv = read(out + "/comparison.csv");
   EXPECT_NE(csv.substr(0, csv.find('\n'))
-                .find(",energy [J],max_jerk [rad/s^3],jerk_integral [rad^2/s^5],measured_max_jerk [rad/s^3],"
+                .find(",offset [m],max_jerk [rad/s^3],jerk_integral [rad^2/s^5],measured_max_jerk [rad/s^3],"
                       "measured_jerk_integral [rad^2/s^5],path_max_deviation [m],path_rms_deviation [m],"
                       "reference_max_deviation [m]"),
             std::string::npos)
@@ -177,7 +178,8 @@ TEST(CompareCommandTest, SweepRunsOnTheSweepEngineWithOneComparisonPerValue) {
   const std::string csv = read(out + "/sweep.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "run,hold,profile,ok,move_time [s],settling_time [s],cycle_time [s],settled,overshoot [m],residual_pp [m],"
-            "frequency [Hz],tool_rms [m],tool_max [m],peak_fraction_max [1],saturated_time [s],energy [J],error");
+            "frequency [Hz],tool_rms [m],tool_max [m],peak_fraction_max [1],saturated_time [s],energy [J],"
+            "arrival [s],peak_deviation [m],offset [m],error");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3) << csv;
   // bad input: exit 2 and one line naming the option or the key, the value and the rule; nothing written
   const std::pair<const char*, const char*> cases[] = {

@@ -30,7 +30,7 @@ control_period: 0.001
 hold: 2.0
 band: 0.0001
 # Regression checks. Measured (this scenario, every profile at its own minimum time):
-#   profile      move [s]  settling [s]  cycle [s]  overshoot [mm]  frequency [Hz]
+#   profile      move [s]  settling [s]  cycle [s]  peak dev. [mm]  frequency [Hz]
 #   cubic        0.9000    0.1070        1.0070     2.580           7.60
 #   quintic      1.1250    0.0200        1.1450     0.351           7.47
 #   septic       1.3125    0.0000        1.3125     0.018           7.49

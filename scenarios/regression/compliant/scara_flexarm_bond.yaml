@@ -32,7 +32,7 @@ control_period: 0.001             # [s]
 hold: 1.5
 band: 0.0001
 # Regression checks. Measured (this scenario, every profile at its own minimum time):
-#   profile      move [s]  settling [s]  cycle [s]  overshoot [mm]
+#   profile      move [s]  settling [s]  cycle [s]  peak dev. [mm]
 #   cubic        0.4690    0.1520        0.6210     1.733
 #   quintic      0.5156    0.1174        0.6330     0.492
 #   septic       0.6016    0.0724        0.6740     0.114

@@ -45,7 +45,7 @@ hold: 2.0
 band: 0.0001
 # Measured (trajsim compare, every profile at its own minimum time; ring = matrix-pencil fit of
 # the hold window's tool deviation, spectrum = settling.frequency, the hold window's FFT peak):
-#   profile      move [s]  settling [s]  cycle [s]  overshoot [mm]  ring [Hz]  ring zeta  spectrum [Hz]
+#   profile      move [s]  settling [s]  cycle [s]  peak dev. [mm]  ring [Hz]  ring zeta  spectrum [Hz]
 #   cubic        0.9000    0.3084        1.2084     1.122           13.336     0.0737     13.335
 #   quintic      1.1250    0.0620        1.1870     0.170           13.336     0.0737     13.336
 #   septic       1.3125    0.0000        1.3125     0.055           13.336     0.0737     — (in band)
@@ -55,7 +55,7 @@ band: 0.0001
 # damping +-10%, settling +-30%, `by` about 2/3 of the gain.
 # Measured (trajsim compare, every profile at its own minimum time; ring = matrix-pencil fit of
 # the hold window's tool deviation, spectrum = settling.frequency, the hold window's FFT peak):
-#   profile      move [s]  settling [s]  cycle [s]  overshoot [mm]  ring [Hz]  ring zeta  spectrum [Hz]
+#   profile      move [s]  settling [s]  cycle [s]  peak dev. [mm]  ring [Hz]  ring zeta  spectrum [Hz]
 #   cubic        0.9000    0.3223        1.2223     0.646           12.715     0.0701     12.714
 #   quintic      1.1250    0.0000        1.1250     0.046           12.715     0.0701     12.715
 #   septic       1.3125    0.0000        1.3125     0.004           12.715     0.0701     12.715

@@ -33,7 +33,7 @@ control_period: 0.001   # [s]
 hold: 2.0               # [s]
 band: 0.0001            # [m]
 # Regression checks. Measured (this scenario, every profile at its own minimum time):
-#   profile      move [s]  settling [s]  cycle [s]  overshoot [mm]
+#   profile      move [s]  settling [s]  cycle [s]  peak dev. [mm]
 #   cubic        1.0000    0.1140        1.1140     0.868
 #   quintic      1.2500    0.0000        1.2500     0.052
 #   septic       1.4583    0.0000        1.4583     0.028
@@ -55,7 +55,7 @@ checks:
   - metric: settling.time
     profile: scurve
     max: 0.11
-  - metric: settling.overshoot # [m]: the residual the controller cannot see
+  - metric: settling.peak_deviation # [m]: the lag and residual the controller cannot see
     profile: trapezoidal
     min: 0.0007
     max: 0.0014

@@ -61,7 +61,7 @@ hold: 2.0               # [s]
 band: 0.0001            # [m]
 # Measured (trajsim compare, every profile at its own minimum time; ring = matrix-pencil fit of
 # the hold window's tool deviation, spectrum = settling.frequency, the hold window's FFT peak):
-#   profile      move [s]  settling [s]  cycle [s]  overshoot [mm]  ring [Hz]  ring zeta  spectrum [Hz]
+#   profile      move [s]  settling [s]  cycle [s]  peak dev. [mm]  ring [Hz]  ring zeta  spectrum [Hz]
 #   cubic        1.0000    0.5941        1.5941     0.859           11.859     0.0494     11.858
 #   quintic      1.2500    0.0000        1.2500     0.056           11.859     0.0494     11.858
 #   septic       1.4583    0.0000        1.4583     0.005           11.859     0.0494     11.858

@@ -49,7 +49,7 @@ hold: 2.0               # [s]
 band: 0.0001            # [m]
 # Measured (trajsim compare, every profile at its own minimum time; ring = matrix-pencil fit of
 # the hold window's tool deviation, spectrum = settling.frequency, the hold window's FFT peak):
-#   profile      move [s]  settling [s]  cycle [s]  overshoot [mm]  ring [Hz]  ring zeta  spectrum [Hz]
+#   profile      move [s]  settling [s]  cycle [s]  peak dev. [mm]  ring [Hz]  ring zeta  spectrum [Hz]
 #   cubic        1.0000    0.5873        1.5873     0.861           12.033     0.0482     12.032
 #   quintic      1.2500    0.0000        1.2500     0.056           12.033     0.0482     12.032
 #   septic       1.4583    0.0000        1.4583     0.005           12.033     0.0482     12.032

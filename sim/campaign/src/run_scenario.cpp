@@ -890,6 +890,7 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
   report.summary = make_summary(header, metrics->finish(),
                                 outcome.ok ? std::nullopt : std::optional<std::string>(outcome.error));
   report.summary.model = std::move(model).value();
+  report.summary.joints = JointsSummary{attrs.joint_names, attrs.joint_units};
   if (!report.summary.model->passive_joints.empty()) {
     // the ringing of the hold window, named; the FFT's frequency, when it found none
     // (a slow approach carrying more power), is the ring-down's once the tool leaves the band
@@ -897,7 +898,7 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
       report.summary.vibration = VibrationSummary{ring->frequency, ring->damping_ratio, ring->amplitude,
                                                   ring->amplitude_end, ring->decay_rate};
       SettlingMetrics& st = report.summary.settling;
-      if (!st.frequency && st.overshoot > st.band) st.frequency = ring->frequency;
+      if (!st.frequency && st.peak_deviation > st.band) st.frequency = ring->frequency;
     }
   }
   if (deviation) report.summary.path = deviation->finish();

@@ -399,7 +399,7 @@ Result<TuneOutcome> run_tune(const Scenario& s, const TuneOptions& options) {
         p.saturated_time = std::max(p.saturated_time, m.torque.saturated_time);
         for (double f : m.torque.peak_fraction) p.peak_torque_fraction = std::max(p.peak_torque_fraction, f);
         const double band = m.settling.band > 0 ? m.settling.band : 1;
-        p.residual = std::max(p.residual, m.settling.overshoot / band);
+        p.residual = std::max(p.residual, m.settling.peak_deviation / band);
         if (m.settling.settled && m.settling.time) {
           settle = std::max(settle, *m.settling.time);
           cycle = std::max(cycle, m.duration + *m.settling.time);

@@ -21,6 +21,7 @@ constexpr double kMaxHoldSamples = 1e8;
 // frequency estimator (see dominant_frequency in metrics.hpp)
 constexpr std::size_t kMinFrequencySamples = 8;
 constexpr double kStillAmplitude = 1e-12;  // [m]
+constexpr double kNoLag = 1e-12;           // [m]: |d_f - d_0| below it, no end-of-move lag to close
 constexpr double kMinCycles = 2.0;         // periods that must fit in the window
 constexpr std::size_t kPadFactor = 1;      // FFT size: the next power of two >= kPadFactor n
 constexpr int kGoldenIterations = 30;      // shrinks the 2-bin bracket by 0.618^30 ~ 5e-7
@@ -294,21 +295,57 @@ Metrics MetricsAccumulator::finish() const {
     st.time = last_out == h ? 0.0 : std::max(0.0, hold_t_[last_out + 1] - config_.duration);
   }
 
-  // overshoot
-  for (const Eigen::Vector3d& d : hold_d_) st.overshoot = std::max(st.overshoot, d.norm());
+  // the peak: the largest distance from the target, the lag at T included
+  for (const Eigen::Vector3d& d : hold_d_) st.peak_deviation = std::max(st.peak_deviation, d.norm());
+  if (h == 0) {
+    st.frequency = std::nullopt;
+    return m;
+  }
 
-  // residual vibration: range of the projection on the principal axis
-  if (h >= 2) {
+  // the final deviation: the mean over the last quarter of the hold samples
+  const std::size_t tail = std::max<std::size_t>(1, h / 4);
+  Eigen::Vector3d final_d = Eigen::Vector3d::Zero();
+  for (std::size_t j = h - tail; j < h; ++j) final_d += hold_d_[j];
+  final_d /= static_cast<double>(tail);
+  st.offset = final_d.norm();
+
+  // the end-of-move transient closes the lag d_f - d_0; it ends at the first sample
+  // within the band of the final position or past it along the approach direction
+  const Eigen::Vector3d approach = final_d - hold_d_[0];
+  const bool lag = approach.norm() > kNoLag;
+  const Eigen::Vector3d u = lag ? Eigen::Vector3d(approach.normalized()) : Eigen::Vector3d::Zero();
+  std::size_t arrival = h;  // h: none (NaN deviations)
+  for (std::size_t j = 0; j < h && lag; ++j) {
+    const Eigen::Vector3d r = hold_d_[j] - final_d;
+    if (r.norm() <= config_.band || r.dot(u) >= 0) {
+      arrival = j;
+      break;
+    }
+  }
+  if (!lag) arrival = 0;
+  if (arrival < h) st.arrival = std::max(0.0, hold_t_[arrival] - config_.duration);
+
+  // overshoot: past the final position along the approach (every departure without a lag)
+  for (std::size_t j = arrival; j < h; ++j) {
+    const Eigen::Vector3d r = hold_d_[j] - final_d;
+    st.overshoot = std::max(st.overshoot, lag ? r.dot(u) : r.norm());
+  }
+
+  // residual vibration after the transient: range of the projection on the principal axis
+  const std::span<const Eigen::Vector3d> residual = arrival < h
+                                                        ? std::span<const Eigen::Vector3d>(hold_d_).subspan(arrival)
+                                                        : std::span<const Eigen::Vector3d>();
+  if (residual.size() >= 2) {
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (const Eigen::Vector3d& d : hold_d_) mean += d;
-    mean /= static_cast<double>(h);
+    for (const Eigen::Vector3d& d : residual) mean += d;
+    mean /= static_cast<double>(residual.size());
     Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-    for (const Eigen::Vector3d& d : hold_d_) cov += (d - mean) * (d - mean).transpose();
+    for (const Eigen::Vector3d& d : residual) cov += (d - mean) * (d - mean).transpose();
     // eigenvalues ascending: the last column is the principal axis
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
     const Eigen::Vector3d axis = eig.eigenvectors().col(2);
-    double lo = axis.dot(hold_d_[0]), hi = lo;
-    for (const Eigen::Vector3d& d : hold_d_) {
+    double lo = axis.dot(residual[0]), hi = lo;
+    for (const Eigen::Vector3d& d : residual) {
       const double p = axis.dot(d);
       lo = std::min(lo, p);
       hi = std::max(hi, p);

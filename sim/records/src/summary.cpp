@@ -207,6 +207,12 @@ Result<Summary> read_summary(const J& j) {
   s.ok = r.boolean(j, "", "ok");
   s.error = r.optional_text(j, "", "error");
 
+  // joints (optional: older summaries lack it)
+  if (j.is_object() && j.contains("joints")) {
+    const J& jn = r.group(j, "joints");
+    s.joints = JointsSummary{r.strings(jn, "joints", "names"), r.strings(jn, "joints", "units")};
+  }
+
   // tracking
   const J& tr = r.group(j, "tracking");
   s.tracking.joint_rms = r.numbers(tr, "tracking", "joint_rms");
@@ -230,6 +236,13 @@ Result<Summary> read_summary(const J& j) {
   s.settling.overshoot = r.number(st, "settling", "overshoot");
   s.settling.residual_pp = r.number(st, "settling", "residual_pp");
   s.settling.frequency = r.optional_number(st, "settling", "frequency");
+  if (st.is_object() && st.contains("peak_deviation")) {
+    s.settling.arrival = r.optional_number(st, "settling", "arrival");
+    s.settling.peak_deviation = r.number(st, "settling", "peak_deviation");
+    s.settling.offset = r.number(st, "settling", "offset");
+  } else {  // older summaries: their overshoot was the largest |d| over the hold window
+    s.settling.peak_deviation = s.settling.overshoot;
+  }
 
   // model (optional: summaries of rigid robots written before it existed lack it)
   if (j.is_object() && j.contains("model")) {
@@ -457,6 +470,15 @@ Result<Summary> read_summary(const J& j) {
       r.same_length(s.measured_jerk->peak, "measured_jerk.peak", ref, "tracking.joint_rms");
       r.same_length(s.measured_jerk->integral, "measured_jerk.integral", ref, "tracking.joint_rms");
     }
+    if (s.joints) {
+      r.same_length(std::vector<double>(s.joints->names.size()), "joints.names", ref, "tracking.joint_rms");
+      r.same_length(std::vector<double>(s.joints->units.size()), "joints.units", ref, "tracking.joint_rms");
+      for (std::size_t i = 0; i < s.joints->units.size() && !r.error; ++i) {
+        const std::string& u = s.joints->units[i];
+        if (u != "rad" && u != "m")
+          r.error = Error{"joints.units[" + std::to_string(i) + "]: '" + u + "', expected rad or m"};
+      }
+    }
   }
   // one entry per passive joint in "model"
   if (!r.error && s.model) {
@@ -583,6 +605,11 @@ ordered_json to_json(const Summary& s) {
   j["duration"] = number(s.duration);
   j["ok"] = s.ok;
   j["error"] = s.error ? ordered_json(*s.error) : ordered_json(nullptr);
+  if (s.joints) {
+    ordered_json& jn = j["joints"];
+    jn["names"] = s.joints->names;
+    jn["units"] = s.joints->units;
+  }
 
   ordered_json& tr = j["tracking"];
   tr["joint_rms"] = numbers(s.tracking.joint_rms);
@@ -604,6 +631,9 @@ ordered_json to_json(const Summary& s) {
   st["overshoot"] = number(s.settling.overshoot);
   st["residual_pp"] = number(s.settling.residual_pp);
   st["frequency"] = number(s.settling.frequency);
+  st["arrival"] = number(s.settling.arrival);
+  st["peak_deviation"] = number(s.settling.peak_deviation);
+  st["offset"] = number(s.settling.offset);
 
   if (s.model) {
     ordered_json& md = j["model"];

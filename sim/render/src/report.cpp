@@ -57,6 +57,7 @@ tr.best td { font-weight: 600; background: #e6f4ea; } tr.failed td { color: #b32
 figure { margin: 0; } figure img, figure video { width: 100%; height: auto; border: 1px solid #d0d7de;
         background: #fff; } figcaption { color: #57606a; font-size: 0.9em; }
 .missing { color: #b3261e; font-weight: 600; }
+.definitions dt { font-weight: 600; margin-top: 0.4em; } .definitions dd { margin: 0 0 0 1.5em; color: #3d444d; }
 )";
 
 constexpr const char* kScript = R"(
@@ -74,6 +75,17 @@ window.addEventListener('load', function () {
   document.body.setAttribute('data-images-total', String(imgs.length));
 });
 )";
+
+// the columns' definitions, in the registry's words (trajsim metrics, docs/ARCHITECTURE.md)
+std::string definitions(const std::vector<const char*>& keys) {
+  std::string h = "<details class=\"definitions\"><summary>What the columns mean</summary>\n<dl>\n";
+  for (const char* k : keys) {
+    const ResultColumn& c = result_column(k);
+    h += "<dt>" + xml_escape(c.heading) + " <code>" + xml_escape(c.key) + "</code></dt><dd>" +
+         xml_escape(c.definition) + "</dd>\n";
+  }
+  return h + "</dl>\n</details>\n";
+}
 
 }  // namespace
 
@@ -107,6 +119,11 @@ std::string report_html(const ReportInput& in) {
     h += "</tr>\n";
   }
   h += "</tbody>\n</table>\n";
+  if (best) {
+    h += "<p class=\"meta\">The highlighted row (" + xml_escape(in.runs[*best].row.summary.profile) +
+         ") has the shortest cycle (move + settling) of the runs that completed and settled.</p>\n";
+  }
+  h += definitions(columns);
 
   // against the time-optimal bound (a path comparison with a topp run)
   Comparison rows;

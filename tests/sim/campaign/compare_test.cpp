@@ -209,12 +209,13 @@ TEST(CompareTest, ProfilesInChecksInFirstMentionOrder) {
 TEST(CompareTest, CsvAndMarkdownOfTheHandComparison) {
   const Comparison c = hand_comparison();
   const std::string csv = comparison_csv(c);
-  // no path groups: the 14 columns; an unsettled row leaves settling and cycle empty
+  // no path groups: the 17 columns; an unsettled row leaves settling and cycle empty
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "profile,ok,move_time [s],settling_time [s],cycle_time [s],settled,overshoot [m],residual_pp [m],"
-            "frequency [Hz],tool_rms [m],tool_max [m],peak_fraction_max [1],saturated_time [s],energy [J]");
-  EXPECT_NE(csv.find("\nquintic,true,1.5,0.2,1.7,true,0.002,0,,0,0,0,0,0\n"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("\ntrapezoidal,true,1.2,,,false,0.002,0,,0,0,0,0,0\n"), std::string::npos) << csv;
+            "frequency [Hz],tool_rms [m],tool_max [m],peak_fraction_max [1],saturated_time [s],energy [J],"
+            "arrival [s],peak_deviation [m],offset [m]");
+  EXPECT_NE(csv.find("\nquintic,true,1.5,0.2,1.7,true,0.002,0,,0,0,0,0,0,,0,0\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\ntrapezoidal,true,1.2,,,false,0.002,0,,0,0,0,0,0,,0,0\n"), std::string::npos) << csv;
   EXPECT_NE(csv.find("\nseptic,false,1.6,0.1,1.7,"), std::string::npos) << csv;
   const std::string md = comparison_markdown(c);
   EXPECT_EQ(md.rfind("# hand\n\n", 0), 0u);
@@ -243,12 +244,12 @@ TEST(CompareTest, StoppedRunsGetTheStopColumnsAndTable) {
   q.model->closed_loop->goal.tool_gain = {1.0, 0.82};
   const std::string csv = comparison_csv(c);
   const std::string header = csv.substr(0, csv.find('\n'));
-  EXPECT_NE(header.find(",energy [J],brake,stop_time [s],stop_distance [m],ring_amplitude [m],ring_frequency [Hz],"
+  EXPECT_NE(header.find(",offset [m],brake,stop_time [s],stop_distance [m],ring_amplitude [m],ring_frequency [Hz],"
                         "ring_damping_ratio [1],ring_mode_frequency [Hz],ring_mode_damping_ratio [1]"),
             std::string::npos)
       << header;
   EXPECT_NE(csv.find(",jerk_limited,0.35,0.2036,0.00012,13.2,0.055,13.18,0.0552\n"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("\nscurve,true,1.4,0.2,1.6,true,0.002,0,,0,0,0,0,0,,,,,,,,\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\nscurve,true,1.4,0.2,1.6,true,0.002,0,,0,0,0,0,0,,0,0,,,,,,,,\n"), std::string::npos) << csv;
   const std::string md = comparison_markdown(c);
   EXPECT_NE(md.find("## Stop\n\nAt t = 0.5 s every joint's reference brakes to rest"), std::string::npos) << md;
   EXPECT_NE(md.find("| quintic | jerk_limited | 0.3500 | 203.6 | 0.2000 | 0 | 0.12 | 13.2 | 0.055 | 13.18 | 0.0552 |"),

@@ -175,37 +175,172 @@ TEST(MetricsSettling, DampedSineSettlingTimeIsTheLastBandExit) {
   EXPECT_EQ(m.settling.band, c.band);
 }
 
+// the mean of d.scalar over the last quarter of the hold samples: the final deviation d_f
+// along e (the definition, evaluated on the same grid)
+double tail_mean(const DampedSine& d, const MetricsConfig& c) {
+  const int n = sample_count(c.hold, c.sample_period), tail = std::max(1, n / 4);
+  double sum = 0;
+  for (int k = n - tail; k < n; ++k) sum += d.scalar(k * c.sample_period);
+  return sum / tail;
+}
+
+// the first tau where a continuous f, above `level` at 0, comes down to it: a 1e-5 s scan
+// and bisection to 1e-14 s (independent of the metrics' sample rule)
+double first_down_crossing(const std::function<double(double)>& f, double level) {
+  double tau = 0;
+  while (f(tau + 1e-5) > level) tau += 1e-5;
+  double lo = tau, hi = tau + 1e-5;
+  while (hi - lo > 1e-14) {
+    const double mid = 0.5 * (lo + hi);
+    (f(mid) > level ? lo : hi) = mid;
+  }
+  return hi;
+}
+
 TEST(MetricsSettling, DampedSineOvershootPeakToPeakFrequency) {
   MetricsConfig c = make_config(1, 0.5, 3.0, 1e-3);
   const DampedSine d = five_hertz_sine(c.band);
   const Metrics m = run_hold(c, d);
+  const double dt = c.sample_period;
+  const double grid_tol = d.amplitude * std::pow(d.wd * dt, 2) / 2;  // a smooth extremum missed by the grid
 
-  // overshoot: |d| <= A exp(-sigma tau) <= A, with equality at tau = 0 (a sample)
-  EXPECT_NEAR(m.settling.overshoot, d.amplitude, kSumRelTol * d.amplitude);
+  // the peak: |d| <= A exp(-sigma tau) <= A, with equality at tau = 0 (a sample)
+  EXPECT_NEAR(m.settling.peak_deviation, d.amplitude, kSumRelTol * d.amplitude);
 
-  // p-p: d is rank 1 along e, so the principal axis is ±e and the projection is
-  // ±scalar(tau); max - min of scalar over the sample grid, evaluated directly
-  const int n = sample_count(c.hold, c.sample_period);
-  double lo = kInf, hi = -kInf;
-  for (int k = 0; k < n; ++k) {
-    lo = std::min(lo, d.scalar(k * c.sample_period));
-    hi = std::max(hi, d.scalar(k * c.sample_period));
-  }
-  EXPECT_NEAR(m.settling.residual_pp, hi - lo, kPpTol);
-  // and against the continuous extremes: max A at 0, min where
-  // tan(wd tau) = -sigma / wd, i.e. tau = (pi - atan(sigma / wd)) / wd; the
-  // grid misses a smooth extremum by at most A (wd dt)^2 / 2
+  // the final deviation f e (tiny: the envelope is ~A/20 there and averages out), the
+  // approach from A e towards it is -e: the transient ends where the cosine comes down to
+  // within the band of f, a little before its first zero pi / (2 wd)
+  const double f = tail_mean(d, c);
+  EXPECT_NEAR(m.settling.offset, std::abs(f), 1e-15);
+  const double tau_arrival = first_down_crossing([&](double tau) { return d.scalar(tau); }, f + c.band);
+  ASSERT_TRUE(m.settling.arrival.has_value());
+  EXPECT_GE(*m.settling.arrival, tau_arrival - 1e-12);  // the first sample at or after it
+  EXPECT_LE(*m.settling.arrival, tau_arrival + dt + 1e-12);
+  EXPECT_LT(tau_arrival, pi / (2 * d.wd));
+
+  // overshoot: how far it swings past f along -e, the first trough of the damped cosine:
+  // the extremum where tan(wd tau) = -sigma / wd, tau = (pi - atan(sigma / wd)) / wd
   const double tau_min = (pi - std::atan(d.sigma / d.wd)) / d.wd;
-  const double pp_exact = d.amplitude - d.scalar(tau_min);
-  const double grid_tol = d.amplitude * std::pow(d.wd * c.sample_period, 2) / 2;
-  EXPECT_NEAR(m.settling.residual_pp, pp_exact, grid_tol);
+  EXPECT_NEAR(m.settling.overshoot, f - d.scalar(tau_min), grid_tol + 1e-15);
+  // far below the peak (the cosine's start at A is the lag at T, not an overshoot)
+  EXPECT_LT(m.settling.overshoot, 0.9 * m.settling.peak_deviation);
+
+  // p-p from the arrival on: rank 1 along e, the first trough to the next crest pi / wd later
+  const double pp_exact = d.scalar(tau_min + pi / d.wd) - d.scalar(tau_min);
+  EXPECT_NEAR(m.settling.residual_pp, pp_exact, 2 * grid_tol + kPpTol);
+  std::cout << "[ measured ] arrival " << *m.settling.arrival << " s (crossing " << tau_arrival << " s), overshoot "
+            << m.settling.overshoot << " m (exact " << f - d.scalar(tau_min) << "), residual p-p "
+            << m.settling.residual_pp << " m (exact " << pp_exact << "), peak " << m.settling.peak_deviation << " m\n";
 
   // frequency: the damped frequency wd / 2 pi
   ASSERT_TRUE(m.settling.frequency.has_value());
-  const double f = d.wd / (2 * pi);
-  EXPECT_NEAR(*m.settling.frequency, f, kFreqRelTol * f);
-  std::cout << "[ measured ] frequency " << *m.settling.frequency << " Hz vs " << f << " Hz, relative error "
-            << (*m.settling.frequency - f) / f << "\n";
+  const double fd = d.wd / (2 * pi);
+  EXPECT_NEAR(*m.settling.frequency, fd, kFreqRelTol * fd);
+  std::cout << "[ measured ] frequency " << *m.settling.frequency << " Hz vs " << fd << " Hz, relative error "
+            << (*m.settling.frequency - fd) / fd << "\n";
+}
+
+// The case of the issue that defined these figures: the tool ends the move 1.5 mm behind, the
+// controller closes the lag (an exponential of 20 ms) onto a 0.5 mm static offset, and a
+// 0.2 mm, 5 Hz vibration rides across it. The lag is neither overshoot nor residual vibration.
+TEST(MetricsSettling, ALagClosedByTheControllerIsNeitherOvershootNorResidual) {
+  MetricsConfig c = make_config(1, 0.5, 1.0, 1e-3);
+  const Eigen::Vector3d e = Eigen::Vector3d(2, -1, 2) / 3.0, e2 = Eigen::Vector3d(1, 2, 0) / std::sqrt(5.0);
+  const double offset = 5e-4, lag = 2e-3, tau_c = 0.02, ring = 2e-4, w = 2 * pi * 5.0;
+  auto creep = [&](double tau) { return lag * std::exp(-tau / tau_c); };  // what is left of the lag
+  for (const double r : {0.0, ring}) {
+    const Metrics m = run_hold(
+        c, [&](double tau) -> Eigen::Vector3d { return (offset - creep(tau)) * e + r * std::sin(w * tau) * e2; });
+    // the lag at T: |offset - lag| = 1.5 mm, the largest distance
+    EXPECT_NEAR(m.settling.peak_deviation, lag - offset, 1e-15);
+    // never past the final position along the approach (+e): e^(-37) of 2 mm is what the
+    // creep has left in the last quarter. With the ring, the approach direction tilts
+    // towards e2 by the ring's mean over the last quarter (<= 0.13 r, see below) over the
+    // 1.5 mm lag, and the ring shows through that tilt: at most r 0.13 r / 1.5 mm
+    EXPECT_GE(m.settling.overshoot, 0.0);
+    EXPECT_LT(m.settling.overshoot, 1e-15 + 0.13 * r * r / (lag - offset));
+    // the final position: offset along e, plus the ring's mean over the last quarter (250
+    // samples, 1.25 periods of the sine: at most r / (2 pi 1.25) ~ 0.13 r)
+    EXPECT_NEAR(m.settling.offset, offset, 1e-15 + 0.13 * r);
+    ASSERT_TRUE(m.settling.arrival.has_value());
+    if (r == 0) {
+      // within the band of the final position where the creep is down to the band:
+      // tau = tau_c ln(lag / band) = 59.9 ms
+      const double tau_a = tau_c * std::log(lag / c.band);
+      EXPECT_GE(*m.settling.arrival, tau_a - 1e-12);
+      EXPECT_LE(*m.settling.arrival, tau_a + c.sample_period + 1e-12);
+      // what is left from there: at most the band (the creep from <= band to ~0)
+      EXPECT_LE(m.settling.residual_pp, c.band);
+      EXPECT_GT(m.settling.residual_pp, 0.95 * c.band);
+    } else {
+      // with the ring the swing across e2 is the residual: 2 r within the grid's miss
+      // (A (w dt)^2 / 2) and the creep still left along e (at most the band, orthogonal)
+      EXPECT_NEAR(m.settling.residual_pp, 2 * r, 2 * r * std::pow(w * c.sample_period, 2) + 0.5 * c.band);
+      EXPECT_GT(m.settling.residual_pp, 1.9 * r);
+      std::cout << "[ measured ] lag 1.5 mm, ring 0.2 mm: arrival " << *m.settling.arrival << " s, overshoot "
+                << m.settling.overshoot << " m, residual p-p " << m.settling.residual_pp << " m, offset "
+                << m.settling.offset << " m\n";
+    }
+  }
+}
+
+TEST(MetricsSettling, NoLagToCloseCountsEveryDepartureAsOvershoot) {
+  // the tool ends the move on its final position (d_0 = d_f = 0) and is then knocked 0.3 mm
+  // along y and back (a half sine over [0.2, 0.3] s): an overshoot of 0.3 mm, arrival at T
+  MetricsConfig c = make_config(1, 0.5, 1.0, 1e-3);
+  const Metrics m = run_hold(c, [&](double tau) -> Eigen::Vector3d {
+    const double bump = tau > 0.2 && tau < 0.3 ? 3e-4 * std::sin(pi * (tau - 0.2) / 0.1) : 0.0;
+    return Eigen::Vector3d(0, bump, 0);
+  });
+  ASSERT_TRUE(m.settling.arrival.has_value());
+  EXPECT_EQ(*m.settling.arrival, 0.0);
+  EXPECT_NEAR(m.settling.overshoot, 3e-4, 1e-15);  // the sample at tau = 0.25 is the crest
+  EXPECT_NEAR(m.settling.residual_pp, 3e-4, 1e-15);
+  EXPECT_EQ(m.settling.offset, 0.0);
+}
+
+// Over random lags, offsets, rings and frames: the figures of the transient (arrival,
+// overshoot, residual p-p) depend on the motion only, not on where the target is or how the
+// world is turned; the peak and the offset bound the overshoot.
+TEST(MetricsSettlingProperty, TransientFiguresAreFrameAndOffsetFreeAndBounded) {
+  std::mt19937_64 rng(20261224);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  auto unit = [&] {
+    Eigen::Vector3d v(u01(rng) - 0.5, u01(rng) - 0.5, u01(rng) - 0.5);
+    return Eigen::Vector3d(v.normalized());
+  };
+  const int cases = std::max(1, testing::test_cases() / 5);
+  int checked = 0;
+  for (int i = 0; i < cases; ++i) {
+    MetricsConfig c = make_config(1, 0.2, 0.3 + 0.7 * u01(rng), 1e-3);
+    const Eigen::Vector3d e1 = unit(), e2 = unit(), shift = 1e-3 * unit() * u01(rng);
+    const double lag = 3e-3 * u01(rng), tau_c = 0.005 + 0.05 * u01(rng), ring = 1e-3 * u01(rng);
+    const double w = 2 * pi * (2 + 30 * u01(rng)), zeta = 0.2 * u01(rng), phase = 2 * pi * u01(rng);
+    auto deviation = [&](double tau) -> Eigen::Vector3d {
+      return -lag * std::exp(-tau / tau_c) * e1 + ring * std::exp(-zeta * w * tau) * std::sin(w * tau + phase) * e2;
+    };
+    const Eigen::Matrix3d rot = Eigen::Quaterniond::UnitRandom().toRotationMatrix();
+    const Metrics a = run_hold(c, deviation);
+    const Metrics b = run_hold(c, [&](double tau) -> Eigen::Vector3d { return rot * deviation(tau) + shift; });
+    const SettlingMetrics &x = a.settling, &y = b.settling;
+    ASSERT_TRUE(x.arrival && y.arrival);
+    // the same sample, except where a sample sits on the rule's edge to rounding
+    EXPECT_NEAR(*x.arrival, *y.arrival, c.sample_period + 1e-12) << "case " << i;
+    if (std::abs(*x.arrival - *y.arrival) < 1e-12) {
+      const double scale = 1e-9 * (lag + ring + 1e-6);
+      EXPECT_NEAR(x.overshoot, y.overshoot, scale) << "case " << i;
+      EXPECT_NEAR(x.residual_pp, y.residual_pp, scale) << "case " << i;
+      ++checked;
+    }
+    for (const SettlingMetrics* s : {&x, &y}) {
+      EXPECT_GE(s->overshoot, 0.0);
+      EXPECT_LE(s->overshoot, s->peak_deviation + s->offset + 1e-15) << "case " << i;
+      EXPECT_LE(s->residual_pp, 2 * s->peak_deviation + 1e-15) << "case " << i;
+      EXPECT_LE(*s->arrival, c.hold + 1e-12);
+    }
+  }
+  EXPECT_GE(checked, cases * 9 / 10);
+  std::cout << "[ measured ] " << cases << " cases, " << checked << " with the same arrival sample\n";
 }
 
 TEST(MetricsSettling, NotSettledWhenTheWindowEndsOutsideTheBand) {
@@ -219,7 +354,7 @@ TEST(MetricsSettling, NotSettledWhenTheWindowEndsOutsideTheBand) {
   EXPECT_FALSE(m.settling.settled);
   EXPECT_FALSE(m.settling.time.has_value());
   // the other numbers are still reported: an undamped-looking 5 Hz swing
-  EXPECT_NEAR(m.settling.overshoot, d.amplitude, kSumRelTol * d.amplitude);
+  EXPECT_NEAR(m.settling.peak_deviation, d.amplitude, kSumRelTol * d.amplitude);
   ASSERT_TRUE(m.settling.frequency.has_value());
   EXPECT_NEAR(*m.settling.frequency, d.wd / (2 * pi), kFreqRelTol * d.wd / (2 * pi));
 }
@@ -230,7 +365,12 @@ TEST(MetricsSettling, ConstantOffsetOutsideTheBandNeverSettlesAndHasNoFrequency)
   const Metrics m = run_hold(c, [&](double) { return offset; });
   EXPECT_FALSE(m.settling.settled);
   EXPECT_FALSE(m.settling.time.has_value());
-  EXPECT_NEAR(m.settling.overshoot, 3e-4, kSumRelTol * 3e-4);
+  EXPECT_NEAR(m.settling.peak_deviation, 3e-4, kSumRelTol * 3e-4);
+  EXPECT_NEAR(m.settling.offset, 3e-4, kSumRelTol * 3e-4);
+  // no lag to close (the tool sits on its final position): arrival at T, nothing passed
+  ASSERT_TRUE(m.settling.arrival.has_value());
+  EXPECT_EQ(*m.settling.arrival, 0.0);
+  EXPECT_NEAR(m.settling.overshoot, 0.0, kPpTol);
   // constant: every projection is the same number
   EXPECT_NEAR(m.settling.residual_pp, 0.0, kPpTol);
   EXPECT_FALSE(m.settling.frequency.has_value());
@@ -276,6 +416,9 @@ TEST(MetricsSettling, EmptyHoldWindowIsNotSettled) {
   EXPECT_FALSE(m.settling.time.has_value());
   EXPECT_FALSE(m.settling.frequency.has_value());
   EXPECT_EQ(m.settling.residual_pp, 0.0);
+  EXPECT_FALSE(m.settling.arrival.has_value());
+  EXPECT_EQ(m.settling.overshoot, 0.0);
+  EXPECT_EQ(m.settling.peak_deviation, 0.0);
 }
 
 // ---------------------------------------------------------------- frequency estimator

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
+
 #include <cmath>
 #include <limits>
 #include <set>
@@ -57,6 +60,55 @@ TEST(ResultsTableTest, TheTimeOptimalRowAndTheRatiosToIt) {
   EXPECT_EQ(ratio_cell(std::nullopt, 2.0), "—");  // not settled: no cycle
   EXPECT_EQ(ratio_cell(1.0, std::nullopt), "—");
   EXPECT_EQ(ratio_cell(1.0, 0.0), "—");
+}
+
+TEST(ResultsTableTest, EveryColumnIsDefinedInASentence) {
+  for (const auto& c : result_columns()) {
+    const std::string d = c.definition;
+    EXPECT_GE(d.size(), 20u) << c.key;
+    EXPECT_TRUE(std::isupper(static_cast<unsigned char>(d[0])) || d.rfind(c.key, 0) == 0 ||
+                d.rfind("move_time", 0) == 0)
+        << c.key << ": " << d;
+    EXPECT_EQ(d.back(), '.') << c.key;
+    EXPECT_EQ(d.find('\n'), std::string::npos) << c.key;
+  }
+  // the text form: the CSV name and the heading, then the definition wrapped at the width
+  const std::string t = definitions_text({"overshoot", "arrival"}, 60);
+  EXPECT_EQ(t.rfind("overshoot [m]   (tables: overshoot [mm])\n    How far the tool passes", 0), 0u) << t;
+  EXPECT_NE(t.find("\narrival [s]   (tables: arrival [s])\n"), std::string::npos) << t;
+  std::size_t start = 0;
+  for (std::size_t end = t.find('\n'); end != std::string::npos; start = end + 1, end = t.find('\n', start)) {
+    EXPECT_LE(end - start, 60u) << t.substr(start, end - start);
+  }
+  // words are kept whole: unwrapped, the text is the definition
+  std::string joined;
+  for (std::size_t p = t.find("\n    ") + 5; p < t.find("\narrival"); ++p) {
+    if (t.compare(p, 5, "\n    ") == 0) {
+      joined += ' ';
+      p += 4;
+    } else {
+      joined += t[p];
+    }
+  }
+  EXPECT_EQ(joined, result_column("overshoot").definition);
+  // the Markdown table: one row per column, | escaped inside a cell
+  const std::string md = definitions_markdown();
+  EXPECT_EQ(static_cast<std::size_t>(std::count(md.begin(), md.end(), '\n')), result_columns().size() + 2);
+  EXPECT_NE(md.find("| `joint_max` | joint max err [mrad] | rad | Largest \\|q_ref - q\\| over"), std::string::npos)
+      << md;
+}
+
+// peak torque and joint error in one unit: the revolute joints only, when the summary says
+TEST(ResultsTableTest, JointMaximaAreTakenOverTheRevoluteJoints) {
+  Summary s = run();
+  s.tracking.joint_max = {0.002, 0.004, 0.009};            // the third a lift in m
+  s.torque.peak = {10, 20, 300};                           // its force in N
+  EXPECT_EQ(*result_column("joint_max").value(s), 0.009);  // no joint units: all of them
+  s.joints = JointsSummary{{"a", "b", "lift"}, {"rad", "rad", "m"}};
+  EXPECT_EQ(*result_column("joint_max").value(s), 0.004);
+  EXPECT_EQ(*result_column("peak_torque").value(s), 20);
+  s.joints->units = {"m", "m", "m"};
+  EXPECT_FALSE(result_column("joint_max").value(s).has_value());
 }
 
 TEST(ResultsTableTest, CellsAreFormattedAsDocumented) {

@@ -45,6 +45,9 @@ Summary sample_summary() {
   s.settling.overshoot = 2.5e-3;
   s.settling.residual_pp = 4.75e-3;
   s.settling.frequency = 7.25;
+  s.settling.arrival = 0.0125;
+  s.settling.peak_deviation = 3.5e-3;
+  s.settling.offset = 2.5e-7;
   return s;
 }
 
@@ -73,8 +76,8 @@ TEST(SummaryJson, KeysAndOrderAreDesigns) {
                                                "tracking", "torque", "settling"}));
   EXPECT_EQ(keys(j["tracking"]), (std::vector<std::string>{"joint_rms", "joint_max", "tool_rms", "tool_max"}));
   EXPECT_EQ(keys(j["torque"]), (std::vector<std::string>{"peak", "rms", "peak_fraction", "saturated_time", "energy"}));
-  EXPECT_EQ(keys(j["settling"]),
-            (std::vector<std::string>{"settled", "time", "band", "overshoot", "residual_pp", "frequency"}));
+  EXPECT_EQ(keys(j["settling"]), (std::vector<std::string>{"settled", "time", "band", "overshoot", "residual_pp",
+                                                           "frequency", "arrival", "peak_deviation", "offset"}));
   // and the text keeps that order
   const std::string text = summary_text(sample_summary());
   EXPECT_LT(text.find("\"scenario\""), text.find("\"robot\""));
@@ -347,6 +350,39 @@ TEST(SummaryJson, ShaperIsOptionalAndRoundTrips) {
   EXPECT_EQ(parse_error(bad), "shaper.duration: missing");
 }
 
+TEST(SummaryJson, JointsAreOptionalAndRoundTrip) {
+  Summary s = sample_summary();
+  EXPECT_FALSE(to_json(s).contains("joints"));
+  s.joints = JointsSummary{{"shoulder", "elbow", "lift"}, {"rad", "rad", "m"}};
+  const ordered_json j = to_json(s);
+  // after the header, before the metric groups
+  EXPECT_EQ(keys(j), (std::vector<std::string>{"scenario", "robot", "profile", "controller", "duration", "ok", "error",
+                                               "joints", "tracking", "torque", "settling"}));
+  EXPECT_EQ(keys(j["joints"]), (std::vector<std::string>{"names", "units"}));
+  auto back = parse_summary(summary_text(s));
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(*back, s);
+  json bad = as_json(s);
+  bad["joints"]["names"] = {"a", "b"};
+  EXPECT_EQ(parse_error(bad), "joints.names: 2 entries, expected 3 (as tracking.joint_rms)");
+  bad = as_json(s);
+  bad["joints"]["units"][2] = "mm";
+  EXPECT_EQ(parse_error(bad), "joints.units[2]: 'mm', expected rad or m");
+}
+
+// summaries written before the transient's figures: their overshoot was the largest |d| over
+// the hold window, which is now peak_deviation; the others read as absent
+TEST(SummaryJson, OlderSettlingGroupsReadTheirOvershootAsThePeak) {
+  json old = as_json(sample_summary());
+  for (const char* k : {"arrival", "peak_deviation", "offset"}) old["settling"].erase(k);
+  auto back = parse_summary(old.dump());
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(back->settling.peak_deviation, 2.5e-3);
+  EXPECT_EQ(back->settling.overshoot, 2.5e-3);
+  EXPECT_FALSE(back->settling.arrival.has_value());
+  EXPECT_EQ(back->settling.offset, 0.0);
+}
+
 TEST(SummaryJson, ReferenceIsOptionalAndRoundTrips) {
   Summary s = sample_summary();
   EXPECT_FALSE(to_json(s).contains("reference"));
@@ -542,7 +578,8 @@ TEST(SummaryMetricValue, ArraysSkipNullEntries) {
 TEST(SummaryMetricValue, ErrorsNameThePath) {
   const ordered_json j = to_json(sample_summary());
   EXPECT_EQ(error_at(j, "settling.bogus"),
-            "settling.bogus: missing (settling has: settled, time, band, overshoot, residual_pp, frequency)");
+            "settling.bogus: missing (settling has: settled, time, band, overshoot, residual_pp, frequency, arrival, "
+            "peak_deviation, offset)");
   EXPECT_EQ(error_at(j, "nothing"),
             "nothing: missing (summary has: scenario, robot, profile, controller, duration, ok, error, tracking, "
             "torque, settling)");

@@ -3,6 +3,9 @@
 // when chromium is not installed). Also the side-by-side video's shape.
 #include "trajsim/render/report.hpp"
 
+#include "trajsim/io/xml_escape.hpp"
+#include "trajsim/records/results_table.hpp"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -73,7 +76,15 @@ TEST(ReportTest, TableEscapesTextAndHighlightsTheShortestCycle) {
   EXPECT_NE(html.find("&lt;unstable&gt; &amp; gone"), std::string::npos);
   // the shortest cycle (scurve: 1.1 s) is the highlighted row
   EXPECT_NE(html.find("<tr class=\"best\"><td>scurve</td>"), std::string::npos);
+  EXPECT_NE(html.find("The highlighted row (scurve) has the shortest cycle (move + settling)"), std::string::npos);
   EXPECT_NE(html.find("<tr class=\"failed\"><td>cubic</td>"), std::string::npos);
+  // every column of the table defined, in the registry's words
+  EXPECT_NE(html.find("<summary>What the columns mean</summary>"), std::string::npos);
+  for (const char* k : result_tables::report_html) {
+    EXPECT_NE(html.find("<code>" + std::string(k) + "</code></dt><dd>" + xml_escape(result_column(k).definition)),
+              std::string::npos)
+        << k;
+  }
   EXPECT_NE(html.find("not settled"), std::string::npos);
   // relative links, percent-encoded; videos as <video>
   EXPECT_NE(html.find("src=\"plots/with%20space.png\""), std::string::npos);

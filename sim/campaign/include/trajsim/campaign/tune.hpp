@@ -19,7 +19,7 @@
 //   settled   every case ended its hold window within the band
 //   cycle     max over the cases of move time + settling time [s]
 // Points are ordered by class, then value: settled and feasible by cycle time; feasible
-// but unsettled by the largest residual (settling.overshoot / band: the search walks
+// but unsettled by the largest residual (settling.peak_deviation / band: the search walks
 // towards the zeros of the residual, where settled points are, even on an undamped plant
 // that never settles elsewhere); infeasible last, by saturated time. Ties go to the
 // earlier point, so the order is total.
@@ -114,7 +114,7 @@ struct TunePoint {
   double move_time = 0;                 //!< max over the cases [s]
   std::optional<double> settling_time;  //!< max over the cases [s]; unset: a case never settled
   std::optional<double> cycle_time;     //!< max over the cases of move + settling [s]
-  double residual = 0;                  //!< max over the cases of settling.overshoot / band
+  double residual = 0;                  //!< max over the cases of settling.peak_deviation / band
   double peak_torque_fraction = 0;      //!< max over cases and actuators of peak / limit
   double saturated_time = 0;            //!< max over the cases [s]
   std::vector<std::string> runs;        //!< the case runs' directories, relative to out_dir

@@ -82,14 +82,35 @@ struct SettlingMetrics {
   std::optional<double> time;
   /// The settling band [m] (a copy of the configuration).
   double band = 0.0;
-  /// Largest |d| over the hold samples [m].
+  /// Largest |d| over the hold samples [m], the lag at t = T included (so it is
+  /// the end-of-move lag when that is the largest: not an overshoot).
+  double peak_deviation = 0.0;
+  /// The tool's final distance from the target [m]: |d_f|, where the final
+  /// deviation d_f is the mean of d over the last quarter of the hold samples
+  /// (at least one). A static offset (a wrong payload model, gravity the
+  /// controller does not cancel) shows here; 0 with no hold sample.
+  double offset = 0.0;
+  /// The end of the end-of-move transient [s from T]: at T the tool lags its final
+  /// position by d_f - d_0 (d_0 the deviation at the first hold sample); the
+  /// transient is the approach that closes this lag, and it ends at the first hold
+  /// sample j that is within the band of the final position (|d_j - d_f| <= band)
+  /// or past it along the approach direction u = (d_f - d_0) / |d_f - d_0|
+  /// ((d_j - d_f) . u >= 0). Such a sample always exists (the last quarter's
+  /// projections average to 0). 0 when |d_f - d_0| <= 1e-12 m (no lag to close);
+  /// unset with no hold sample, or when NaN deviations leave none.
+  std::optional<double> arrival;
+  /// How far the tool passes its final position along the approach direction
+  /// [m]: max over the hold samples of (d_j - d_f) . u, at least 0 (the classical
+  /// step-response overshoot, measured from the final value). With no lag to
+  /// close (|d_f - d_0| <= 1e-12 m) it is max_j |d_j - d_f|: every departure counts.
   double overshoot = 0.0;
-  /// Peak-to-peak deviation [m] over the hold window along its principal axis:
-  /// d is projected onto the eigenvector of the largest eigenvalue of the
-  /// covariance of d over the window, and this is max - min of the projection.
-  /// For motion along a line it is the full swing (|d| would fold a swing about
-  /// the target in two); it does not depend on the world frame; for an elliptic
-  /// orbit it is the major axis. 0 with fewer than two hold samples.
+  /// Peak-to-peak residual vibration [m] after the transient, over the hold
+  /// samples from the arrival on: d is projected onto the principal axis (the
+  /// eigenvector of the largest eigenvalue of the covariance of those d) and this
+  /// is max - min of the projection. For motion along a line it is the full swing
+  /// (|d| would fold a swing about the target in two); it does not depend on the
+  /// world frame; for an elliptic orbit it is the major axis. 0 with fewer than
+  /// two samples from the arrival on.
   double residual_pp = 0.0;
   /// Dominant frequency of the deviation [Hz], or unset when there is no
   /// oscillation to speak of. See dominant_frequency() for the estimator.

@@ -25,6 +25,9 @@ struct ResultColumn {
   const char* key;      //!< CSV header and JSON key, e.g. "settling_time"
   const char* heading;  //!< Markdown/HTML heading with its unit, e.g. "settling [s]"
   const char* unit;     //!< SI unit of the value ("s", "m", "J", "1" for ratios, "" for flags)
+  /// What the value is, in one or two sentences: the one definition that docs/ARCHITECTURE.md
+  /// ("Column definitions"), `trajsim metrics`, the commands' --help and report.html quote.
+  const char* definition;
   /// The value in SI units; unset when the run has none (not settled, no frequency, no path).
   std::optional<double> (*value)(const Summary& s);
   const char* format = "%.4g";  //!< printf format in Markdown/HTML, applied to value * scale
@@ -59,6 +62,8 @@ extern const std::vector<const char*> stop_markdown;
 extern const std::vector<const char*> sweep_markdown;
 /// report.html's comparison table
 extern const std::vector<const char*> report_html;
+/// the hold window's figures, whose definitions run's and compare's --help print
+extern const std::vector<const char*> hold_window;
 /// comparison.md's and report.html's table against the time-optimal bound (after the two ratios)
 extern const std::vector<const char*> bound;
 }  // namespace result_tables
@@ -100,6 +105,15 @@ std::string markdown_rule(const std::vector<const char*>& keys);
 
 /// The Markdown cells of one run for `keys` (" x | y |").
 std::string markdown_fields(const std::vector<const char*>& keys, const Summary& s);
+
+/// The definitions of `keys` (every column when empty) as plain text: for each, its CSV name
+/// and its table heading on one line, then the definition wrapped at `width` columns and
+/// indented by four (what `trajsim metrics` and the commands' --help print).
+std::string definitions_text(const std::vector<const char*>& keys = {}, std::size_t width = 92);
+
+/// Every column's definition as a Markdown table, `| key | heading | unit | definition |`
+/// (docs/ARCHITECTURE.md "Column definitions" is this table; a test holds the two equal).
+std::string definitions_markdown();
 
 /// The move time plus the settling time [s]; unset when the run did not settle.
 std::optional<double> cycle_time(const Summary& s);

@@ -235,6 +235,13 @@ struct Verdict {
   bool operator==(const Verdict&) const = default;
 };
 
+/// "joints": the actuated joints, in the order of every per-joint list of the summary.
+struct JointsSummary {
+  std::vector<std::string> names;  //!< the model's joint names
+  std::vector<std::string> units;  //!< each joint's position unit: "rad" (revolute) or "m" (prismatic)
+  bool operator==(const JointsSummary&) const = default;
+};
+
 /// The contents of summary.json; units SI (see the metric groups for each field).
 struct Summary {
   /// Scenario name.
@@ -251,6 +258,8 @@ struct Summary {
   bool ok = false;
   /// Why the run failed; unset (JSON null) when ok.
   std::optional<std::string> error;
+  /// "joints": run_scenario always writes it; optional when reading (older summaries).
+  std::optional<JointsSummary> joints;
   /// "tracking": errors over the move [0, T].
   TrackingMetrics tracking;
   /// "torque": actuator effort over [0, T + hold].
