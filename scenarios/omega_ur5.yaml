@@ -36,10 +36,8 @@ controller:
   payload_mass: 0.5     # [kg] the controller's model of the payload (exact: no mismatch)
 payload:
   mass: 0.5             # [kg] a pen holder at the flange
-render:                 # --render: a fixed camera above the glyph, the arm see-through
-  camera: fixed
-  lookat: [-0.45, -0.10, 0.30]  # [m] the Ω's middle
-  distance: 0.8         # [m]
+render:                 # --render: from above the glyph, framed on the whole arm, see-through
+  camera: auto          # the nearest view at these angles that holds the arm over the run
   azimuth: 90           # [deg] looking along +y: the Ω upright, the base on the right
   elevation: -70        # [deg] from above
   robot_alpha: 0.35     # the wrist is right above the tool: see the Ω through it

@@ -20,6 +20,7 @@
 #include "trajsim/io/atomic_path.hpp"
 #include "trajsim/io/text.hpp"
 #include "trajsim/io/version.hpp"
+#include "trajsim/metrics/path_deviation.hpp"
 #include "trajsim/model/compliance.hpp"
 #include "trajsim/records/h5_recorder.hpp"
 #include "trajsim/render/plots.hpp"
@@ -36,6 +37,9 @@ using Clock = std::chrono::steady_clock;
 // one over it (where they coincide only orange shows; where the tool strays, green does)
 constexpr Rgba kReferenceRgba = {0.1f, 0.7f, 0.25f, 1.0f};
 constexpr Rgba kMeasuredRgba = {0.9f, 0.3f, 0.0f, 1.0f};
+// the metrics' time tolerance: a sample within dt / 1000 of T belongs to the move (metrics.hpp);
+// 1 us is below every control period trajsim accepts
+constexpr double kMoveTolerance = 1e-6;
 // poses sampled per run when fitting the automatic camera
 constexpr std::size_t kFitPoses = 200;
 // plot files of a run, in report order (plots.hpp)
@@ -178,6 +182,7 @@ class RecordedRun {
     }
     if (r.summary_) r.move_duration_ = r.summary_->duration;
     r.build_paths(s);
+    if (auto e = r.build_figures(s)) return *e;
     return r;
   }
 
@@ -241,12 +246,39 @@ class RecordedRun {
     out.push_back(measured);
   }
 
-  // overlay text: the phase of the move at time t
+  // overlay text: the phase of the move at time t, and in the hold whether the tool has
+  // settled (summary.json's settling.time: from then on it stays within the band)
   std::string phase(double t) const {
     if (t > end_time() + 1e-9) return "ended at " + format_value("%.3f s", end_time());
     if (t < move_duration_) return "move (T = " + format_value("%.3f s)", move_duration_);
-    return "hold, t - T = " + format_value("%.3f s", t - move_duration_);
+    const double since = t - move_duration_;
+    if (summary_ && summary_->settling.time && since >= *summary_->settling.time - 1e-9) {
+      return "settled at T + " + format_value("%.3f s", *summary_->settling.time);
+    }
+    if (summary_ && !summary_->settling.settled && t >= end_time() - 1e-9) return "not settled in the hold";
+    return "settling, t - T = " + format_value("%.3f s", since);
   }
+
+  // whether sample i lies in the move [0, T] (the metrics' rule, metrics.hpp)
+  bool in_move(std::size_t i) const { return run_.time[i] <= move_duration_ + kMoveTolerance; }
+  // |tool - tool_ref| at sample i and its maximum over the move samples up to i [m]: the
+  // summary's tracking.tool_max at the end of the move
+  double tool_error(std::size_t i) const { return (tool(i) - tool_ref(i)).norm(); }
+  double tool_error_max(std::size_t i) const { return tool_error_max_[i]; }
+  // path scenarios: the tool's distance to the intended curve and its maximum over the move
+  // samples up to i [m] (summary.json path.max_deviation at the end of the move); unset else
+  std::optional<double> path_deviation(std::size_t i) const {
+    if (curve_.empty()) return std::nullopt;
+    return point_polyline_distance(tool(i), curve_);
+  }
+  std::optional<double> path_deviation_max(std::size_t i) const {
+    if (curve_.empty()) return std::nullopt;
+    return path_deviation_max_[i];
+  }
+  // the tool's distance from the settling target (the plant at rest at the final reference:
+  // the metrics' target, static sag included) [m]
+  double from_target(std::size_t i) const { return (tool(i) - target_).norm(); }
+  double band() const { return band_; }
 
   std::optional<std::string> failure() const {
     if (summary_ && !summary_->ok) return summary_->error.value_or("failed");
@@ -258,6 +290,33 @@ class RecordedRun {
  private:
   explicit RecordedRun(const Robot& plant) : plant_(plant) {
     if (!plant_.passive_joints().empty()) rest_ = std::make_shared<RestPose>(plant_);
+  }
+
+  // the figures the overlay shows: the running maxima over the move, the settling target
+  std::optional<Error> build_figures(const Scenario& s) {
+    band_ = summary_ && summary_->settling.band > 0 ? summary_->settling.band : s.band;
+    if (s.cartesian) curve_ = s.cartesian->glyph.curve;
+    const std::size_t n = run_.rows();
+    tool_error_max_.assign(n, 0.0);
+    path_deviation_max_.assign(curve_.empty() ? 0 : n, 0.0);
+    double e = 0, p = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (in_move(i)) {
+        e = std::max(e, tool_error(i));
+        if (!curve_.empty()) p = std::max(p, *path_deviation(i));
+      }
+      tool_error_max_[i] = e;
+      if (!curve_.empty()) path_deviation_max_[i] = p;
+    }
+    std::vector<double> goal(plant_.dof());
+    for (int j = 0; j < plant_.dof(); ++j) goal[j] = run_.q_ref(n - 1, j);
+    RestPose rest(plant_);
+    if (auto err = rest.set(goal)) {
+      target_ = tool_ref(n - 1);  // no equilibrium: the kinematic goal
+    } else {
+      target_ = rest.tool();
+    }
+    return std::nullopt;
   }
 
   // tool paths thinned by Douglas-Peucker: the polyline stays within 0.1% of the
@@ -287,15 +346,50 @@ class RecordedRun {
   std::vector<std::size_t> measured_index_;
   std::vector<double> qpos_, q_;
   long rest_failures_ = 0;
+  std::vector<Eigen::Vector3d> curve_;  // the intended curve at full resolution (path scenarios)
+  std::vector<double> tool_error_max_, path_deviation_max_;
+  Eigen::Vector3d target_ = Eigen::Vector3d::Zero();
+  double band_ = 0;
 };
 
-// the automatic view: the centre of the box around every geom over the runs,
-// from far enough that the box's bounding sphere fits the vertical field of view
-View fit_view(const Robot& plant, std::vector<RecordedRun>& runs, const CameraSpec& cam) {
+// a geom's bounding box in its own frame, as half-extents about its origin (a mesh's from its
+// vertices, which MuJoCo keeps in the geom's frame); unset for a plane or a height field
+std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> geom_box(const mjModel* m, int g) {
+  const double* sz = m->geom_size + 3 * g;
+  switch (m->geom_type[g]) {
+    case mjGEOM_SPHERE: return std::pair{Eigen::Vector3d::Constant(-sz[0]), Eigen::Vector3d::Constant(sz[0])};
+    case mjGEOM_CAPSULE:
+      return std::pair{Eigen::Vector3d(-sz[0], -sz[0], -sz[1] - sz[0]), Eigen::Vector3d(sz[0], sz[0], sz[1] + sz[0])};
+    case mjGEOM_CYLINDER:
+      return std::pair{Eigen::Vector3d(-sz[0], -sz[0], -sz[1]), Eigen::Vector3d(sz[0], sz[0], sz[1])};
+    case mjGEOM_BOX:
+    case mjGEOM_ELLIPSOID:
+      return std::pair{Eigen::Vector3d(-sz[0], -sz[1], -sz[2]), Eigen::Vector3d(sz[0], sz[1], sz[2])};
+    case mjGEOM_MESH: {
+      const int mesh = m->geom_dataid[g];
+      if (mesh < 0 || m->mesh_vertnum[mesh] == 0) return std::nullopt;
+      const float* v = m->mesh_vert + 3 * m->mesh_vertadr[mesh];
+      Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
+      for (int i = 0; i < m->mesh_vertnum[mesh]; ++i) {
+        const Eigen::Vector3d p(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+      }
+      return std::pair{lo, hi};
+    }
+    default: return std::nullopt;
+  }
+}
+
+// the automatic view: the nearest camera at the view's angles whose picture (of that aspect)
+// holds, with a margin, the corners of every geom's bounding box over the runs' poses (planes
+// aside: the renderer's floor is not framed) and every tool point. Corners are points, so the
+// fit is exact: a geom lies in the convex hull of its box, whose picture is the hull of the
+// corners' pictures.
+View fit_view(const Robot& plant, std::vector<RecordedRun>& runs, const CameraSpec& cam, double aspect) {
   const mjModel* m = plant.model();
   DataPtr d = plant.make_data();
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
-  Eigen::Vector3d hi = -lo;
+  std::vector<Sphere> spheres;
   for (auto& run : runs) {
     const std::size_t n = run.data().rows();
     const std::size_t stride = std::max<std::size_t>(1, n / kFitPoses);
@@ -303,21 +397,14 @@ View fit_view(const Robot& plant, std::vector<RecordedRun>& runs, const CameraSp
       const auto& q = run.qpos(i);
       std::copy(q.begin(), q.end(), d->qpos);
       mj_kinematics(m, d.get());
-      for (int g = 0; g < m->ngeom; ++g) {
-        const Eigen::Vector3d p(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], d->geom_xpos[3 * g + 2]);
-        // a geom's bounding sphere, capped: a plane's rbound is infinite
-        const double r = std::min<double>(m->geom_rbound[g], m->stat.extent);
-        lo = lo.cwiseMin(p - Eigen::Vector3d::Constant(r));
-        hi = hi.cwiseMax(p + Eigen::Vector3d::Constant(r));
-      }
-      lo = lo.cwiseMin(run.tool(i));
-      hi = hi.cwiseMax(run.tool(i));
+      const std::vector<Sphere> corners = geom_corners(m, d.get());
+      spheres.insert(spheres.end(), corners.begin(), corners.end());
+      spheres.push_back({run.tool(i), 0.0});
     }
   }
-  View v;
-  v.elevation = cam.elevation;
+  double azimuth = 150;
   if (cam.azimuth) {
-    v.azimuth = *cam.azimuth;
+    azimuth = *cam.azimuth;
   } else {
     // from the path's centre towards the base (the robot's root body), turned 30 degrees
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
@@ -329,16 +416,12 @@ View fit_view(const Robot& plant, std::vector<RecordedRun>& runs, const CameraSp
     const int root = m->nbody > 1 ? 1 : 0;
     DataPtr rest = plant.make_data();
     const Eigen::Vector2d to_base(rest->xpos[3 * root] - centre.x(), rest->xpos[3 * root + 1] - centre.y());
-    v.azimuth = (to_base.norm() > 1e-6 ? std::atan2(to_base.y(), to_base.x()) * 180 / M_PI : 150) + 30;
+    azimuth = (to_base.norm() > 1e-6 ? std::atan2(to_base.y(), to_base.x()) * 180 / M_PI : 150) + 30;
   }
-  if (!(lo.array() <= hi.array()).all()) {
+  View v = fit_view_to_spheres(spheres, azimuth, cam.elevation, m->vis.global.fovy, aspect);
+  if (spheres.empty()) {
     v.lookat = Eigen::Vector3d(m->stat.center[0], m->stat.center[1], m->stat.center[2]);
     v.distance = 2.5 * m->stat.extent;
-  } else {
-    v.lookat = 0.5 * (lo + hi);
-    const double radius = 0.5 * (hi - lo).norm();
-    const double half_fovy = 0.5 * m->vis.global.fovy * M_PI / 180;
-    v.distance = 0.8 * radius / std::sin(half_fovy);
   }
   if (cam.mode == CameraSpec::Mode::fixed) {
     v.lookat = cam.lookat;
@@ -371,16 +454,29 @@ const Image& draw(Renderer& renderer, RecordedRun& run, double t, const View& ba
   if (o.traces) run.traces(i, trace_width(renderer.height()), traces);
   Decorations deco;
   deco.traces = traces;
-  const double deviation_mm = 1e3 * (run.tool(i) - run.tool_ref(i)).norm();
+  // the figures in the words of summary.json: the tool error (tracking.tool_max) and, along
+  // a path, the deviation from the curve (path.max_deviation) over the move; in the hold the
+  // distance from the settling target against the band
+  const bool moving = run.in_move(i) && t < run.move_duration();
+  const auto mm = [](double m) { return format_value("%.4f mm", 1e3 * m); };
+  const std::string tool_error = moving ? mm(run.tool_error(i)) + " (max " + mm(run.tool_error_max(i)) + ")"
+                                        : "max " + mm(run.tool_error_max(i)) + " in the move";
+  const std::string target = moving ? std::string("-") : mm(run.from_target(i)) + " (band " + mm(run.band()) + ")";
   if (full_overlay) {
-    deco.overlay_left = "scenario\nprofile\ncontroller\ntime\nphase\ntool deviation";
+    deco.overlay_left = "scenario\nprofile\ncontroller\ntime\nphase\ntool error";
     deco.overlay_right = scenario + "\n" + run.label() + "\n" + run.data().attributes.controller + "\n" +
-                         format_value("%.3f s", std::min(t, run.end_time())) + "\n" + run.phase(t) + "\n" +
-                         format_value("%.4f mm", deviation_mm);
+                         format_value("%.3f s", std::min(t, run.end_time())) + "\n" + run.phase(t) + "\n" + tool_error;
+    if (const auto dev = run.path_deviation(i)) {
+      deco.overlay_left += "\npath deviation";
+      deco.overlay_right += "\n" + (moving ? mm(*dev) + " (max " + mm(*run.path_deviation_max(i)) + ")"
+                                           : "max " + mm(*run.path_deviation_max(i)) + " in the move");
+    }
+    deco.overlay_left += "\nfrom target";
+    deco.overlay_right += "\n" + target;
   } else {
-    deco.overlay_left = "profile\ntime\nphase\ndeviation";
+    deco.overlay_left = std::string("profile\ntime\nphase\n") + (moving ? "tool error" : "from target");
     deco.overlay_right = run.label() + "\n" + format_value("%.3f s", t) + "\n" + run.phase(t) + "\n" +
-                         format_value("%.4f mm", deviation_mm);
+                         (moving ? mm(run.tool_error(i)) : mm(run.from_target(i)));
   }
   if (auto f = run.failure()) {
     deco.overlay_left += "\nstatus";
@@ -462,6 +558,38 @@ std::vector<std::pair<int, double>> series_springs(const Robot& plant) {
   return out;
 }
 
+// the results of every run, as summary.json has them: settled when, the cycle, the figures
+// of the hold window; the shortest cycle marked
+Decorations results_panel(const std::vector<RecordedRun>& runs) {
+  Decorations d;
+  std::optional<std::size_t> best;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const auto& s = runs[i].summary();
+    if (!s || !s->ok || !s->settling.time) continue;
+    const double cycle = s->duration + *s->settling.time;
+    if (!best || cycle < runs[*best].summary()->duration + *runs[*best].summary()->settling.time) best = i;
+  }
+  d.overlay_left = "at the end";
+  d.overlay_right = "of each run (summary.json)";
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const auto& s = runs[i].summary();
+    d.overlay_left += "\n" + runs[i].label();
+    if (!s) {
+      d.overlay_right += "\nno summary.json";
+    } else if (!s->ok) {
+      d.overlay_right += "\nFAILED";
+    } else if (s->settling.time) {
+      d.overlay_right += "\nsettled at T + " + format_value("%.3f s", *s->settling.time) + ", cycle " +
+                         format_value("%.3f s", s->duration + *s->settling.time) + (best == i ? "  (shortest)" : "");
+    } else {
+      d.overlay_right += "\nnot settled, move " + format_value("%.3f s", s->duration);
+    }
+  }
+  d.footer_left = "intended tool path\nsimulated tool path";
+  d.footer_right = "green\norange";
+  return d;
+}
+
 PlotInfo plot_info(const Scenario& s, const Robot& plant, const RecordedRun& run) {
   PlotInfo info;
   info.title = s.name + " / " + run.label() + " / " + run.data().attributes.controller;
@@ -491,6 +619,29 @@ std::string relative_to(const std::string& path, const std::string& dir) {
 }
 
 }  // namespace
+
+std::pair<int, int> tile_grid(int n) {
+  if (n <= 3) return {std::max(n, 1), 1};
+  const int a = static_cast<int>(std::ceil(std::sqrt(n))), b = a + 1;
+  const int rows_a = (n + a - 1) / a, rows_b = (n + b - 1) / b;
+  return b * rows_b < a * rows_a ? std::pair{b, rows_b} : std::pair{a, rows_a};
+}
+
+std::vector<Sphere> geom_corners(const mjModel* m, const mjData* d) {
+  std::vector<Sphere> out;
+  for (int g = 0; g < m->ngeom; ++g) {
+    const auto box = geom_box(m, g);
+    if (!box) continue;
+    const Eigen::Map<const Eigen::Vector3d> p(d->geom_xpos + 3 * g);
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rot(d->geom_xmat + 9 * g);
+    const auto& [lo, hi] = *box;
+    for (int c = 0; c < 8; ++c) {
+      const Eigen::Vector3d corner(c & 1 ? hi.x() : lo.x(), c & 2 ? hi.y() : lo.y(), c & 4 ? hi.z() : lo.z());
+      out.push_back({p + rot * corner, 0.0});
+    }
+  }
+  return out;
+}
 
 RenderOptions render_options(const RenderSpec& spec) {
   RenderOptions o;
@@ -525,7 +676,7 @@ Result<RenderOutputs> render_run(const Scenario& s, const std::string& run_dir, 
   if (o.video || o.frames) {
     auto renderer = Renderer::create(plant->model(), renderer_options(o, o.width, o.height));
     if (!renderer) return renderer.error();
-    const View view = fit_view(*plant, runs, o.camera);
+    const View view = fit_view(*plant, runs, o.camera, static_cast<double>(o.width) / o.height);
     std::unique_ptr<VideoWriter> video;
     if (o.video) {
       VideoOptions vo;
@@ -600,14 +751,16 @@ Result<ComparisonRenderOutputs> render_comparison(const Scenario& s, const Compa
     runs.push_back(std::move(r).value());
   }
 
-  // side by side: tiles in up to ceil(sqrt(n)) columns, one clock over the longest run
+  // side by side: the tiles, one clock over the longest run; the first tile the runs leave
+  // free (5 runs in 3 x 2) shows the results instead
   if (o.video) {
     const int count = static_cast<int>(runs.size());
-    const int cols = count <= 3 ? count : static_cast<int>(std::ceil(std::sqrt(count)));
-    const int rows = (count + cols - 1) / cols;
+    const auto [cols, rows] = tile_grid(count);
+    const bool panel = cols * rows > count;
+    const Decorations results = results_panel(runs);
     auto renderer = Renderer::create(plant->model(), renderer_options(o, o.tile_width, o.tile_height));
     if (!renderer) return renderer.error();
-    const View view = fit_view(*plant, runs, o.camera);
+    const View view = fit_view(*plant, runs, o.camera, static_cast<double>(o.tile_width) / o.tile_height);
     VideoOptions vo;
     vo.fps = o.fps;
     vo.crf = o.crf;
@@ -629,6 +782,9 @@ Result<ComparisonRenderOutputs> render_comparison(const Scenario& s, const Compa
       for (int i = 0; i < count; ++i) {
         const Image& tile = draw(**renderer, runs[i], t0 + k / o.fps, view, o, s.name, false, traces);
         canvas.paste(tile, (i % cols) * o.tile_width, (i / cols) * o.tile_height);
+      }
+      if (panel && k == 0) {  // the same picture in every frame
+        canvas.paste((*renderer)->render_panel(results), (count % cols) * o.tile_width, (count / cols) * o.tile_height);
       }
       if (auto e = (*video)->add(canvas)) return *e;
       progress.update(k + 1);

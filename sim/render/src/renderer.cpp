@@ -60,6 +60,7 @@ struct Renderer::State {
   void add_light(const View& view);
   void add_traces(std::span<const Trace> traces);
   void draw_background() const;
+  void draw_text_and_read(const Decorations& deco);
 };
 
 Renderer::Renderer(std::unique_ptr<State> state) : state_(std::move(state)) {}
@@ -281,22 +282,37 @@ const Image& Renderer::render(std::span<const double> qpos, const View& view, co
   mjr_setBuffer(mjFB_OFFSCREEN, &s.context);
   mjr_render(viewport, &s.scene, &s.context);
   s.draw_background();
+  s.draw_text_and_read(deco);
+  return s.image;
+}
+
+const Image& Renderer::render_panel(const Decorations& deco) {
+  State& s = *state_;
+  if (!s.make_current()) throw std::runtime_error("Renderer::render_panel: cannot make the OSMesa context current");
+  mjr_setBuffer(mjFB_OFFSCREEN, &s.context);
+  const Rgba& c = s.options.background_bottom;
+  mjr_rectangle({0, 0, s.options.width, s.options.height}, c[0], c[1], c[2], 1);
+  s.draw_text_and_read(deco);
+  return s.image;
+}
+
+// the overlays, then the pixels read back into the image (rows top-down)
+void Renderer::State::draw_text_and_read(const Decorations& deco) {
+  const mjrRect viewport = {0, 0, options.width, options.height};
   if (!deco.overlay_left.empty() || !deco.overlay_right.empty()) {
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, deco.overlay_left.c_str(), deco.overlay_right.c_str(),
-                &s.context);
+                &context);
   }
   if (!deco.footer_left.empty() || !deco.footer_right.empty()) {
     mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, viewport, deco.footer_left.c_str(), deco.footer_right.c_str(),
-                &s.context);
+                &context);
   }
-  mjr_readPixels(s.bottom_up.data(), nullptr, viewport, &s.context);
-
+  mjr_readPixels(bottom_up.data(), nullptr, viewport, &context);
   // OpenGL rows run bottom-up; Image rows top-down
-  const std::size_t stride = 3 * static_cast<std::size_t>(s.options.width);
-  for (int y = 0; y < s.options.height; ++y) {
-    std::copy_n(s.bottom_up.data() + (s.options.height - 1 - y) * stride, stride, s.image.pixel(0, y));
+  const std::size_t stride = 3 * static_cast<std::size_t>(options.width);
+  for (int y = 0; y < options.height; ++y) {
+    std::copy_n(bottom_up.data() + (options.height - 1 - y) * stride, stride, image.pixel(0, y));
   }
-  return s.image;
 }
 
 std::optional<Eigen::Vector2d> Renderer::project(const Eigen::Vector3d& world) const {
@@ -318,6 +334,42 @@ std::optional<Eigen::Vector2d> Renderer::project(const Eigen::Vector3d& world) c
   const double px = (xn - left) / (2 * halfwidth) * w;
   const double py = (yn - c.frustum_bottom) / (c.frustum_top - c.frustum_bottom) * h;
   return Eigen::Vector2d(px, h - py);
+}
+
+View fit_view_to_spheres(std::span<const Sphere> spheres, double azimuth, double elevation, double fovy, double aspect,
+                         double margin) {
+  View v;
+  v.azimuth = azimuth;
+  v.elevation = elevation;
+  v.distance = 1;
+  if (spheres.empty()) return v;
+  // MuJoCo's free camera: forward from the angles, up in the vertical plane through it
+  const double az = azimuth * M_PI / 180, el = elevation * M_PI / 180;
+  const Eigen::Vector3d forward(std::cos(az) * std::cos(el), std::sin(az) * std::cos(el), std::sin(el));
+  const Eigen::Vector3d up(-std::cos(az) * std::sin(el), -std::sin(az) * std::sin(el), std::cos(el));
+  const Eigen::Vector3d right = forward.cross(up);
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (const Sphere& s : spheres) centroid += s.centre;
+  centroid /= static_cast<double>(spheres.size());
+  const double ty = std::tan(0.5 * fovy * M_PI / 180) * (1 - margin);
+  const double tx = std::tan(0.5 * fovy * M_PI / 180) * aspect * (1 - margin);
+  // with the lookat at centroid + a right + b up and the camera D behind it, a sphere at
+  // (x, y, z) needs D >= (|x - a| + r) / t - z on each axis: per axis the maximum over the
+  // spheres of max(P - a / t, a / t + Q), least at a = t (P - Q) / 2 with the value (P + Q) / 2
+  double px = -INFINITY, qx = -INFINITY, py = -INFINITY, qy = -INFINITY;
+  for (const Sphere& s : spheres) {
+    const Eigen::Vector3d p = s.centre - centroid;
+    const double x = p.dot(right), y = p.dot(up), z = p.dot(forward), r = s.radius;
+    const double cx = r / tx - z, cy = r / ty - z;
+    px = std::max(px, x / tx + cx);
+    qx = std::max(qx, cx - x / tx);
+    py = std::max(py, y / ty + cy);
+    qy = std::max(qy, cy - y / ty);
+  }
+  const double a = 0.5 * tx * (px - qx), b = 0.5 * ty * (py - qy);
+  v.lookat = centroid + a * right + b * up;
+  v.distance = std::max({0.5 * (px + qx), 0.5 * (py + qy), 1e-3});
+  return v;
 }
 
 const mjModel* Renderer::model() const { return state_->model.get(); }

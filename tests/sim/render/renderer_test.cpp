@@ -7,6 +7,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <random>
+#include <utility>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -184,6 +187,48 @@ TEST(RendererTest, LineTraceRunsBetweenItsProjectedPoints) {
         found = green(static_cast<int>((*px)[0]) + dx, static_cast<int>((*px)[1]) + dy);
     }
     EXPECT_TRUE(found) << "no line at " << f << " of its length, pixel " << (*px)[0] << "," << (*px)[1];
+  }
+}
+
+// fit_view_to_spheres against the renderer's own camera: after the fit, every sphere's
+// extreme points along the picture's axes project inside the picture, and the framing is
+// tight (some sphere comes within 3 % of the inset edge); over random clouds and angles
+TEST(RendererTest, FittedViewsHoldEverySphereTightly) {
+  const Robot robot = ur5();
+  const std::vector<double> qpos = ur5_pose(robot);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (const auto& [w, h] : {std::pair{320, 240}, std::pair{640, 360}, std::pair{240, 320}}) {
+    auto r = Renderer::create(robot.model(), plain(w, h));
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    for (int c = 0; c < 40; ++c) {
+      std::vector<Sphere> spheres(1 + c % 12);
+      const Eigen::Vector3d offset(u(rng), u(rng), u(rng));
+      for (auto& s : spheres) s = {offset + 0.5 * Eigen::Vector3d(u(rng), u(rng), u(rng)), 0.1 * (1 + u(rng))};
+      const double azimuth = 180 * u(rng), elevation = 80 * u(rng), margin = 0.06;
+      const View v = fit_view_to_spheres(spheres, azimuth, elevation, (*r)->model()->vis.global.fovy,
+                                         static_cast<double>(w) / h, margin);
+      (*r)->render(qpos, v);
+      const double az = azimuth * M_PI / 180, el = elevation * M_PI / 180;
+      const Eigen::Vector3d up(-std::cos(az) * std::sin(el), -std::sin(az) * std::sin(el), std::cos(el));
+      const Eigen::Vector3d fwd(std::cos(az) * std::cos(el), std::sin(az) * std::cos(el), std::sin(el));
+      const Eigen::Vector3d right = fwd.cross(up);
+      double slack = 1e9;  // the least distance of an extreme point to the inset edge [px]
+      for (const auto& s : spheres) {
+        for (const Eigen::Vector3d& dir : {right, Eigen::Vector3d(-right), up, Eigen::Vector3d(-up)}) {
+          const auto px = (*r)->project(s.centre + s.radius * dir);
+          ASSERT_TRUE(px.has_value()) << "behind the camera";
+          const double inset_x = 0.5 * w * margin, inset_y = 0.5 * h * margin;
+          EXPECT_GE(px->x(), inset_x - 0.5) << "case " << c;
+          EXPECT_LE(px->x(), w - inset_x + 0.5) << "case " << c;
+          EXPECT_GE(px->y(), inset_y - 0.5) << "case " << c;
+          EXPECT_LE(px->y(), h - inset_y + 0.5) << "case " << c;
+          slack = std::min({slack, px->x() - inset_x, w - inset_x - px->x(), px->y() - inset_y, h - inset_y - px->y()});
+        }
+      }
+      // the least distance: some extreme point on the inset edge (to the projection's rounding)
+      EXPECT_LT(slack, 1e-6 * std::min(w, h)) << "case " << c << ": the framing is loose";
+    }
   }
 }
 

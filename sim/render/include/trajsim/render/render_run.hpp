@@ -18,6 +18,7 @@
 #include <Eigen/Core>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "trajsim/planners/result.hpp"
@@ -30,7 +31,7 @@ namespace trajsim::sim {
 /// Where the camera is (the scenario's camera keys map onto this).
 struct CameraSpec {
   enum class Mode {
-    automatic,   //!< look at the centre of everything the robot sweeps, from far enough to see it all
+    automatic,   //!< the nearest view at the angles that holds everything the robot sweeps (fit_view_to_spheres)
     fixed,       //!< look at `lookat` from `distance`
     track_tool,  //!< look at the measured tool position of each frame
   };
@@ -64,7 +65,7 @@ struct RenderOptions {
   int crf = 20;                     //!< H.264 quality (0..51, lower is better)
   std::string preset = "veryfast";  //!< x264 preset (VideoOptions)
   /// render_comparison: one tile of the side-by-side video [px], even. Tiles
-  /// are laid out in up to ceil(sqrt(n)) columns (1, 2 or 3 side by side).
+  /// are laid out as tile_grid() says; a tile the runs leave free shows their results.
   int tile_width = 640;
   int tile_height = 360;
   /// render_comparison: also each profile's own video.mp4 and plots (render_run).
@@ -98,6 +99,17 @@ struct RenderOutputs {
 /// run.h5, a run.h5 that does not match the robot, ffmpeg or gnuplot missing
 /// or failing.
 Result<RenderOutputs> render_run(const Scenario& s, const std::string& run_dir, const RenderOptions& options = {});
+
+/// Columns and rows of the side-by-side video for n runs: n in one row up to 3, else at
+/// least as many columns as rows, ceil(sqrt(n)) or one more, whichever leaves fewer tiles
+/// free (the fewer columns among equals): 4 -> 2 x 2, 5 -> 3 x 2, 7 -> 4 x 2, 10 -> 5 x 2.
+std::pair<int, int> tile_grid(int n);
+
+/// The corners of every geom's bounding box at `data`'s poses (after mj_kinematics), eight
+/// per geom, as points: the box of its size for a primitive, of its vertices for a mesh
+/// (which MuJoCo keeps in the geom's frame); planes and height fields have none. A geom lies
+/// in the convex hull of its corners, so a camera that holds the corners holds the geom.
+std::vector<Sphere> geom_corners(const mjModel* model, const mjData* data);
 
 /// What render_comparison wrote.
 struct ComparisonRenderOutputs {

@@ -43,6 +43,27 @@ struct View {
   double elevation = -25;                            //!< above the horizontal [deg]; negative looks down
 };
 
+/// A ball to keep in the picture (a geom's bounding sphere, a point of a path: radius 0).
+struct Sphere {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  //!< world frame [m]
+  double radius = 0;                                 //!< [m], >= 0
+};
+
+/// The nearest free camera at `azimuth` and `elevation` [deg] (MuJoCo's conventions) whose
+/// picture holds every sphere: with a vertical field of view `fovy` [deg] and width / height
+/// `aspect`, each sphere lies inside the picture inset by `margin` (a fraction of the half
+/// width and half height, each side). The lookat point is placed in the plane through the
+/// spheres' centroid facing the camera so that the framing is tightest; the distance is then
+/// the least that holds every sphere. A sphere's extent on the picture is that of its
+/// extreme points at its centre's depth, (|x| + r) / depth: its true silhouette is wider by
+/// the factor 1 / sqrt(1 - r^2 / distance^2), which the margin absorbs for a sphere that is
+/// small beside its distance (a geom's bounding sphere, seen from beyond the robot). Exact in
+/// closed form: the distance needed is, per picture axis, the maximum of lines in the
+/// lookat's offset, minimized where the two steepest meet. Nothing to frame: the lookat at
+/// the origin, distance 1.
+View fit_view_to_spheres(std::span<const Sphere> spheres, double azimuth, double elevation, double fovy, double aspect,
+                         double margin = 0.1);
+
 /// An RGBA colour, each channel in [0, 1].
 using Rgba = std::array<float, 4>;
 
@@ -114,6 +135,11 @@ class Renderer {
   /// renderer and valid until the next render(). A qpos of the wrong size is a
   /// programmer error (std::invalid_argument).
   const Image& render(std::span<const double> qpos, const View& view, const Decorations& deco = {});
+
+  /// A picture of text alone: the background_bottom colour and `deco`'s overlays (its
+  /// traces ignored), e.g. a panel of results beside rendered tiles. Valid until the next
+  /// render() or render_panel().
+  const Image& render_panel(const Decorations& deco);
 
   /// The pixel (x right, y down, [px], pixel centres at +0.5) where a world
   /// point [m] appears in the last render(); unset when it is behind the camera.
