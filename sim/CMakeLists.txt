@@ -88,7 +88,7 @@ if(TRAJSIM_BUILD_SIM)
     set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_trajsim_existing}")
   endif()
 
-  trajsim_add_area(model SOURCES robot.cpp urdf_import.cpp urdf_overlay.cpp mesh_import.cpp mjcf_writer.cpp
+  trajsim_add_area(model SOURCES robot.cpp model_inspection.cpp urdf_import.cpp urdf_overlay.cpp mesh_import.cpp mjcf_writer.cpp
     body_kinematics.cpp compliance.cpp
     PUBLIC trajsim::scenario mujoco::mujoco Eigen3::Eigen
     PRIVATE trajsim::io urdfdom::urdfdom_model assimp::assimp)

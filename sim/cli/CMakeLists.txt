@@ -18,7 +18,7 @@ install(TARGETS trajsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # the simulation commands exist when the simulation library is built
 if(TARGET trajsim_sim)
   add_executable(trajsim-sim main.cpp run_command.cpp compare_command.cpp check_command.cpp render_flags.cpp
-    sweep_command.cpp merge_command.cpp map_command.cpp tune_command.cpp metrics_command.cpp)
+    sweep_command.cpp merge_command.cpp map_command.cpp tune_command.cpp metrics_command.cpp inspect_command.cpp)
   set_target_properties(trajsim-sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
   target_link_libraries(trajsim-sim PRIVATE trajsim_cli_planning trajsim::sim)
   target_compile_definitions(trajsim-sim PRIVATE TRAJSIM_HAVE_SIM=1)

@@ -32,6 +32,7 @@
 #ifdef TRAJSIM_HAVE_SIM
 #include "check_command.hpp"
 #include "compare_command.hpp"
+#include "inspect_command.hpp"
 #include "merge_command.hpp"
 #include "metrics_command.hpp"
 #include "run_command.hpp"
@@ -175,6 +176,7 @@ int main(int argc, char** argv) {
   commands["residual"] = trajsim::cli::add_residual_command(app);
   commands["tune"] = trajsim::cli::add_tune_command(app);
   commands["metrics"] = trajsim::cli::add_metrics_command(app);
+  commands["inspect"] = trajsim::cli::add_inspect_command(app);
 #endif
 
   try {

@@ -55,6 +55,12 @@ if(TARGET trajsim_sim)
                              TRAJSIM_DEFAULT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_include_directories(merge_command_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   add_dependencies(merge_command_test trajsim)
+  # inspect: a model's report; a third-party arm fixed by it and run
+  trajsim_add_test(inspect_command_test SOURCES inspect_command_test.cpp LIBS nlohmann_json::nlohmann_json LABEL cli)
+  target_compile_definitions(inspect_command_test PRIVATE TRAJSIM_BIN="$<TARGET_FILE:trajsim>"
+                             TRAJSIM_DEFAULT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_include_directories(inspect_command_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  add_dependencies(inspect_command_test trajsim)
   # metrics: the column definitions, the same in --help and the docs
   trajsim_add_test(metrics_command_test SOURCES metrics_command_test.cpp LABEL cli)
   target_compile_definitions(metrics_command_test PRIVATE TRAJSIM_BIN="$<TARGET_FILE:trajsim>"

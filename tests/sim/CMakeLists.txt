@@ -35,6 +35,7 @@ trajsim_sim_test(metrics path_deviation_test LIBS trajsim::metrics LABEL unit)
 trajsim_sim_test(metrics vibration_test LIBS trajsim::metrics LABEL unit)
 
 trajsim_sim_test(model robot_test LIBS trajsim::model LABEL unit)
+trajsim_sim_test(model model_inspection_test LIBS trajsim::model LABEL unit)
 trajsim_sim_test(model urdf_import_test LIBS trajsim::model LABEL unit)
 trajsim_sim_test(model urdf_overlay_test LIBS trajsim::model LABEL unit)
 trajsim_sim_test(model mesh_import_test LIBS trajsim::model LABEL unit)

@@ -67,7 +67,7 @@ Result<Comparison> compare_scenario(const Scenario& s, const std::vector<std::st
   ro.cancel = cancel;
   // the robot loaded once and shared (a load that fails is left to the first run, whose
   // error names the scenario's line)
-  auto robot = Robot::load(s.robot);
+  auto robot = Robot::load(s.robot, s.tool);
   if (robot) ro.robot = &*robot;
   // the runs, each profile taken by the next free worker; reports kept in profile order
   const size_t n = profiles.size();

@@ -338,11 +338,14 @@ Result<SweepOutcome> run_sweep(const SweepPlan& plan, const SweepOptions& option
   // the robots, each loaded once and shared by every worker; their models' digests
   std::map<std::string, Robot> robots;
   std::vector<std::string> robot_digests;
+  // the same file with another tool site is another robot
+  const auto robot_key = [](const Scenario& s) { return s.robot + "\n" + s.tool; };
   auto robot_of = [&](const Scenario& s) -> Result<const Robot*> {
-    if (auto it = robots.find(s.robot); it != robots.end()) return &it->second;
-    auto r = Robot::load(s.robot);
+    const std::string key = robot_key(s);
+    if (auto it = robots.find(key); it != robots.end()) return &it->second;
+    auto r = Robot::load(s.robot, s.tool);
     if (!r) return Error{s.path + ": robot: " + r.error().message};
-    return &robots.emplace(s.robot, std::move(r).value()).first->second;
+    return &robots.emplace(key, std::move(r).value()).first->second;
   };
   if (auto r = robot_of(plan.base); !r) {
     return r.error();
@@ -400,7 +403,7 @@ Result<SweepOutcome> run_sweep(const SweepPlan& plan, const SweepOptions& option
   auto prepare = [&](const SweepRun& run) -> Result<std::pair<Scenario, const Robot*>> {
     auto s = scenario_of(plan, run);
     if (!s) return s.error();
-    const auto it = robots.find(s->robot);
+    const auto it = robots.find(robot_key(*s));
     if (it == robots.end()) return Error{s->robot + ": robot not loaded"};
     return std::pair<Scenario, const Robot*>(std::move(s).value(), &it->second);
   };

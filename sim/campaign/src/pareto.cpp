@@ -24,7 +24,7 @@ std::vector<double> default_pareto_weights() { return {0, 1e-5, 1e-4, 1e-3, 1e-2
 Result<std::vector<ParetoRow>> pareto_scenario(const Scenario& s, const std::vector<double>& weights_jerk) {
   const std::string src = s.path.empty() ? s.name : s.path;
   if (!s.cartesian) return Error{src + ": the Pareto sweep needs a path scenario (a `path:` block)"};
-  auto robot = Robot::load(s.robot);
+  auto robot = Robot::load(s.robot, s.tool);
   if (!robot) return Error{src + ": robot: " + robot.error().message};
   const auto limits = scenario_limits(s, *robot);
   std::vector<ParetoRow> rows;
@@ -53,7 +53,7 @@ std::optional<Error> pareto_physics(const Scenario& s, std::vector<ParetoRow>& r
                                     const std::function<void(std::size_t, std::size_t)>& progress,
                                     const std::atomic<bool>* cancel) {
   const std::string src = s.path.empty() ? s.name : s.path;
-  auto robot = Robot::load(s.robot);
+  auto robot = Robot::load(s.robot, s.tool);
   if (!robot) return Error{src + ": robot: " + robot.error().message};
   RunOptions options;
   options.robot = &*robot;

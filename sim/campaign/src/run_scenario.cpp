@@ -668,7 +668,7 @@ Result<RunReport> run_scenario(const Scenario& s, const std::string& profile_ove
   const std::string profile = profile_override.empty() ? s.profile.type : profile_override;
 
   // everything that can be wrong with the input, before anything is written
-  auto robot = options.robot != nullptr ? Result<Robot>(*options.robot) : Robot::load(s.robot);
+  auto robot = options.robot != nullptr ? Result<Robot>(*options.robot) : Robot::load(s.robot, s.tool);
   if (!robot) return Error{where(s, "robot") + ": robot: " + robot.error().message};
   std::vector<double> lower(robot->dof()), upper(robot->dof());
   for (int i = 0; i < robot->dof(); ++i) {

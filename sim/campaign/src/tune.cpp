@@ -181,7 +181,7 @@ Result<TuneOutcome> run_tune(const Scenario& s, const TuneOptions& options) {
     return Error{where + ": profile.duration: fixed at " + format_number(*s.profile.duration) +
                  " s; the tuner finds the move time from the limits (remove the key)"};
   }
-  auto robot = Robot::load(s.robot);
+  auto robot = Robot::load(s.robot, s.tool);
   if (!robot) return Error{where + ": robot: " + robot.error().message};
   const auto limits = scenario_limits(s, *robot);
 

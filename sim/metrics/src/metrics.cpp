@@ -323,7 +323,10 @@ Metrics MetricsAccumulator::finish() const {
     }
   }
   if (!lag) arrival = 0;
-  if (arrival < h) st.arrival = std::max(0.0, hold_t_[arrival] - config_.duration);
+  if (arrival < h) {
+    const double after = hold_t_[arrival] - config_.duration;
+    st.arrival = after < tol_ ? 0.0 : after;  // the sample at T, to rounding, is at 0
+  }
 
   // overshoot: past the final position along the approach (every departure without a lag)
   for (std::size_t j = arrival; j < h; ++j) {

@@ -12,6 +12,8 @@
 
 #include <Eigen/Dense>
 
+#include "trajsim/model/model_inspection.hpp"
+
 namespace trajsim::sim {
 namespace {
 
@@ -23,8 +25,6 @@ std::shared_ptr<const mjModel> owned(mjModel* m) {
 namespace fs = std::filesystem;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr const char* kToolSite = "tool";
-constexpr const char* kVelocityPrefix = "velocity_limit:";
 // the name the MJCF text takes inside the virtual file system
 constexpr const char* kVfsModelName = "trajsim_model.xml";
 
@@ -84,19 +84,34 @@ class Vfs {
 
 }  // namespace
 
-Result<Robot> Robot::load(const std::string& path) {
-  // the file and its kind
+namespace {
+
+// the compiled model of a file: URDF through the importer (its assets in a VFS), MJCF directly
+Result<mjModel*> compile_file(const std::string& path);
+
+// MJCF text and its in-memory assets, compiled through MuJoCo's virtual file system
+Result<mjModel*> compile_mjcf(const MjcfModel& mjcf, const std::string& source) {
+  Vfs vfs;
+  if (auto e = vfs.add(kVfsModelName, mjcf.xml.data(), mjcf.xml.size())) return in_context(source, *e);
+  for (const auto& asset : mjcf.assets) {
+    if (auto e = vfs.add(asset.name, asset.data.data(), asset.data.size())) return in_context(source, *e);
+  }
+  // compile; the VFS may go once the model exists
+  char error[1024] = "";
+  mjModel* m = mj_loadXML(kVfsModelName, vfs.get(), error, sizeof error);
+  if (m == nullptr) return Error{source + ": " + one_line(error)};
+  return m;
+}
+
+Result<mjModel*> compile_file(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) return Error{path + ": no such file"};
   if (!fs::is_regular_file(path, ec)) return Error{path + ": not a regular file"};
   const std::string ext = lowercase(fs::path(path).extension().string());
-  const std::string stem = fs::path(path).stem().string();
-
-  // URDF through the importer, MJCF directly
   if (ext == ".urdf") {
     auto mjcf = import_urdf_file(path);
     if (!mjcf) return mjcf.error();
-    return from_mjcf(*mjcf, path);
+    return compile_mjcf(*mjcf, path);
   }
   if (ext != ".xml") {
     return Error{path + ": unknown file extension " + quote(ext) + " (expected .xml for MJCF or .urdf)"};
@@ -104,63 +119,61 @@ Result<Robot> Robot::load(const std::string& path) {
   char error[1024] = "";
   mjModel* m = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
   if (m == nullptr) return Error{path + ": " + one_line(error)};
-  return from_model(m, path, stem);
+  return m;
 }
 
-Result<Robot> Robot::from_mjcf_string(const std::string& xml, const std::string& source) {
-  return from_mjcf(MjcfModel{xml, {}}, source);
+}  // namespace
+
+Result<Robot> Robot::load(const std::string& path, const std::string& tool_site) {
+  auto m = compile_file(path);
+  if (!m) return m.error();
+  return from_model(*m, path, fs::path(path).stem().string(), tool_site);
 }
 
-Result<Robot> Robot::from_mjcf(const MjcfModel& mjcf, const std::string& source) {
-  // the text and its assets as in-memory files
-  Vfs vfs;
-  if (auto e = vfs.add(kVfsModelName, mjcf.xml.data(), mjcf.xml.size())) return in_context(source, *e);
-  for (const auto& asset : mjcf.assets) {
-    if (auto e = vfs.add(asset.name, asset.data.data(), asset.data.size())) return in_context(source, *e);
-  }
-
-  // compile; the VFS may go once the model exists
-  char error[1024] = "";
-  mjModel* m = mj_loadXML(kVfsModelName, vfs.get(), error, sizeof error);
-  if (m == nullptr) return Error{source + ": " + one_line(error)};
-  return from_model(m, source, fs::path(source).stem().string());
+Result<ModelReport> Robot::inspect(const std::string& path, const std::string& tool_site) {
+  auto m = compile_file(path);
+  if (!m) return m.error();
+  ModelReport report = inspect_model(*m, tool_site);
+  if (report.name.empty()) report.name = fs::path(path).stem().string();
+  mj_deleteModel(*m);
+  return report;
 }
 
-Result<Robot> Robot::from_model(mjModel* raw, const std::string& source, const std::string& fallback_name) {
+Result<Robot> Robot::from_mjcf_string(const std::string& xml, const std::string& source, const std::string& tool_site) {
+  return from_mjcf(MjcfModel{xml, {}}, source, tool_site);
+}
+
+Result<Robot> Robot::from_mjcf(const MjcfModel& mjcf, const std::string& source, const std::string& tool_site) {
+  auto m = compile_mjcf(mjcf, source);
+  if (!m) return m.error();
+  return from_model(*m, source, fs::path(source).stem().string(), tool_site);
+}
+
+Result<Robot> Robot::from_model(mjModel* raw, const std::string& source, const std::string& fallback_name,
+                                const std::string& tool_site) {
   Robot robot;
   robot.model_ = owned(raw);
   const mjModel* m = raw;
   robot.name_ = m->nnames > 0 && m->names[0] != '\0' ? std::string(m->names) : fallback_name;
-  auto fail = [&](const std::string& what) { return Error{source + ": " + what}; };
 
-  // actuators: one torque motor per controlled joint, in joint order
-  if (m->nu == 0) return fail("no actuators (trajsim drives each controlled joint with a motor)");
-  int previous_joint = -1;
-  for (int a = 0; a < m->nu; ++a) {
-    const std::string name = name_at(m, m->name_actuatoradr[a]);
-    // (built in steps: GCC 12 warns falsely on "literal" + temporary here)
-    std::string where = "actuator ";
-    where += name.empty() ? std::to_string(a) : quote(name);
-    if (m->actuator_trntype[a] != mjTRN_JOINT) return fail(where + ": must act on a joint");
-    const int j = m->actuator_trnid[2 * a];
-    if (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE) {
-      return fail(where + ": must drive a hinge or slide joint");
-    }
-    const std::string joint = name_at(m, m->name_jntadr[j]);
-    if (name != joint) return fail(where + ": must be named after its joint " + quote(joint));
-    const mjtNum* gear = m->actuator_gear + 6 * a;
-    const mjtNum* gain = m->actuator_gainprm + mjNGAIN * a;
-    const mjtNum* bias = m->actuator_biasprm + mjNBIAS * a;
-    const bool motor = gear[0] == 1.0 && m->actuator_gaintype[a] == mjGAIN_FIXED && gain[0] == 1.0 &&
-                       m->actuator_biastype[a] == mjBIAS_NONE && m->actuator_dyntype[a] == mjDYN_NONE &&
-                       std::all_of(bias, bias + 3, [](mjtNum b) { return b == 0.0; });
-    if (!motor) return fail(where + ": must be a torque motor (gear 1, gain 1, no bias, no dynamics)");
-    if (j <= previous_joint) return fail(where + ": actuators must follow joint order, one per joint");
-    previous_joint = j;
+  // every unmet convention at once (model_inspection.hpp)
+  const ModelReport report = inspect_model(m, tool_site);
+  if (!report.problems.empty()) {
+    std::string message = source + ": ";
+    if (report.problems.size() > 1)
+      message += std::to_string(report.problems.size()) + " problems (trajsim inspect lists the model): ";
+    for (std::size_t i = 0; i < report.problems.size(); ++i) message += (i ? "; " : "") + report.problems[i];
+    return Error{message};
+  }
 
-    // limits
+  // the controlled joints, in model order, each with its actuator (found by its joint)
+  std::vector<int> actuator_of(m->njnt, -1);
+  for (int a = 0; a < m->nu; ++a) actuator_of[m->actuator_trnid[2 * a]] = a;
+  for (int j = 0; j < m->njnt; ++j) {
+    const int a = actuator_of[j];
+    if (a < 0) continue;
     JointInfo info;
-    info.name = joint;
+    info.name = name_at(m, m->name_jntadr[j]);
     info.type = m->jnt_type[j] == mjJNT_HINGE ? JointType::revolute : JointType::prismatic;
     info.joint_id = j;
     info.qpos_adr = m->jnt_qposadr[j];
@@ -168,41 +181,14 @@ Result<Robot> Robot::from_model(mjModel* raw, const std::string& source, const s
     info.actuator_id = a;
     info.lower = m->jnt_limited[j] ? m->jnt_range[2 * j] : -kInf;
     info.upper = m->jnt_limited[j] ? m->jnt_range[2 * j + 1] : kInf;
-    info.effort_limit = kInf;
-    if (m->actuator_ctrllimited[a]) {
-      const double lo = m->actuator_ctrlrange[2 * a];
-      const double hi = m->actuator_ctrlrange[2 * a + 1];
-      if (lo != -hi || !(hi > 0.0)) {
-        return fail(where + ": ctrlrange must be symmetric, [-effort, effort] with effort > 0");
-      }
-      info.effort_limit = hi;
-    }
-    info.velocity_limit = kInf;
+    info.effort_limit = m->actuator_ctrllimited[a] ? m->actuator_ctrlrange[2 * a + 1] : kInf;
+    info.velocity_limit = report.joints[j].velocity_limit.value_or(kInf);
     robot.joints_.push_back(info);
   }
 
-  // velocity limits from custom numerics, each naming a controlled joint
-  std::map<std::string, JointInfo*> by_name;
-  for (auto& j : robot.joints_) by_name[j.name] = &j;
-  const std::string prefix = kVelocityPrefix;
-  for (int n = 0; n < m->nnumeric; ++n) {
-    const std::string name = name_at(m, m->name_numericadr[n]);
-    if (name.rfind(prefix, 0) != 0) continue;
-    const std::string joint = name.substr(prefix.size());
-    const auto it = by_name.find(joint);
-    if (it == by_name.end()) return fail("numeric " + quote(name) + ": " + quote(joint) + " is not a controlled joint");
-    const double v = m->numeric_data[m->numeric_adr[n]];
-    if (m->numeric_size[n] != 1 || !(v > 0.0)) {
-      return Error{source + ": " + invalid("numeric " + quote(name), v, "must be one number > 0").message};
-    }
-    it->second->velocity_limit = v;
-  }
-
   // passive joints: hinges and slides without a motor, in model order
-  std::vector<bool> actuated(m->njnt, false);
-  for (const auto& j : robot.joints_) actuated[j.joint_id] = true;
   for (int j = 0; j < m->njnt; ++j) {
-    if (actuated[j] || (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE)) continue;
+    if (actuator_of[j] >= 0 || (m->jnt_type[j] != mjJNT_HINGE && m->jnt_type[j] != mjJNT_SLIDE)) continue;
     PassiveJointInfo info;
     info.name = name_at(m, m->name_jntadr[j]);
     info.type = m->jnt_type[j] == mjJNT_HINGE ? JointType::revolute : JointType::prismatic;
@@ -214,10 +200,8 @@ Result<Robot> Robot::from_model(mjModel* raw, const std::string& source, const s
     robot.passive_.push_back(info);
   }
 
-  // the tool site
-  robot.tool_site_id_ = mj_name2id(m, mjOBJ_SITE, kToolSite);
-  if (robot.tool_site_id_ < 0) return fail("no site named " + quote(kToolSite) + " (the tool convention)");
-  robot.tool_site_name_ = kToolSite;
+  robot.tool_site_id_ = mj_name2id(m, mjOBJ_SITE, tool_site.c_str());
+  robot.tool_site_name_ = tool_site;
   return robot;
 }
 

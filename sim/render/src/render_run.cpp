@@ -73,7 +73,7 @@ std::optional<Error> check_options(const RenderOptions& o, bool comparison) {
 
 // the robot as simulated: the scenario's compliance applied (the payload changes no geometry)
 Result<Robot> plant_of(const Scenario& s) {
-  auto robot = Robot::load(s.robot);
+  auto robot = Robot::load(s.robot, s.tool);
   if (!robot) return Error{where(s) + ": robot: " + robot.error().message};
   auto plant = apply_compliance(*robot, s.compliance, s.start, where(s));
   if (!plant) return plant.error();

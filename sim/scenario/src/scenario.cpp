@@ -625,10 +625,10 @@ namespace {
 
 Result<Scenario> read_scenario(const YamlReader& r, const YAML::Node& root, const std::string& text,
                                const std::string& source, const std::string& base_dir) {
-  if (auto e = r.known_keys(
-          root, "",
-          {"name", "robot", "start", "goal", "path", "profile", "controller", "payload", "compliance", "disturbances",
-           "render", "timestep", "control_period", "hold", "band", "contacts", "tool_error_bound", "checks"})) {
+  if (auto e = r.known_keys(root, "",
+                            {"name", "robot", "tool", "start", "goal", "path", "profile", "controller", "payload",
+                             "compliance", "disturbances", "render", "timestep", "control_period", "hold", "band",
+                             "contacts", "tool_error_bound", "checks"})) {
     return *e;
   }
   Scenario s;
@@ -653,6 +653,10 @@ Result<Scenario> read_scenario(const YamlReader& r, const YAML::Node& root, cons
   if (auto e = r.text(root["robot"], "robot", s.robot)) return *e;
   const fs::path robot(s.robot);
   s.robot = (robot.is_absolute() ? robot : fs::path(base_dir) / robot).lexically_normal().string();
+  if (present(root["tool"])) {
+    if (auto e = r.text(root["tool"], "tool", s.tool)) return *e;
+    if (s.tool.empty()) return r.error(root["tool"], "tool", "empty (the name of the robot's tool site)");
+  }
   if (present(root["path"])) {
     // a path sets the move: its first and last joint via points are the start and the goal
     for (const char* key : {"start", "goal"}) {

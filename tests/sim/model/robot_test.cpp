@@ -445,6 +445,36 @@ TEST(RobotLoadTest, AcceptsAConventionalMjcfString) {
   EXPECT_EQ(r->joints()[0].upper, std::numeric_limits<double>::infinity());
 }
 
+TEST(RobotLoadTest, ActuatorsAreFoundByTheirJointWhateverTheirNameOrOrder) {
+  // two joints, their motors named otherwise and listed in the other order
+  const std::string xml =
+      "<mujoco model=\"two\"><worldbody><body name=\"a\"><joint name=\"ja\" axis=\"0 0 1\"/>"
+      "<inertial pos=\"0 0 0\" mass=\"1\" diaginertia=\"1 1 1\"/><body name=\"b\" pos=\"1 0 0\">"
+      "<joint name=\"jb\" axis=\"0 0 1\"/><inertial pos=\"0 0 0\" mass=\"1\" diaginertia=\"1 1 1\"/>"
+      "<site name=\"flange\"/></body></body></worldbody><actuator>"
+      "<motor name=\"motor_b\" joint=\"jb\" ctrllimited=\"true\" ctrlrange=\"-3 3\"/>"
+      "<motor name=\"motor_a\" joint=\"ja\" ctrllimited=\"true\" ctrlrange=\"-7 7\"/></actuator></mujoco>";
+  auto r = Robot::from_mjcf_string(xml, "two.xml", "flange");
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  ASSERT_EQ(r->dof(), 2);
+  // model order, each with its own actuator and limit
+  EXPECT_EQ(r->joints()[0].name, "ja");
+  EXPECT_EQ(r->joints()[0].actuator_id, 1);
+  EXPECT_EQ(r->joints()[0].effort_limit, 7.0);
+  EXPECT_EQ(r->joints()[1].name, "jb");
+  EXPECT_EQ(r->joints()[1].actuator_id, 0);
+  EXPECT_EQ(r->joints()[1].effort_limit, 3.0);
+  EXPECT_EQ(r->tool_site_name(), "flange");
+  EXPECT_EQ(r->tool_site_id(), 0);
+  // the default tool site is not there: the error names the sites there are
+  auto t = Robot::from_mjcf_string(xml, "two.xml");
+  ASSERT_FALSE(t.ok());
+  EXPECT_NE(t.error().message.find("no site named 'tool' for the tool. Fix: name the tool site with the scenario's "
+                                   "`tool:` key (this model's sites: 'flange')"),
+            std::string::npos)
+      << t.error().message;
+}
+
 TEST(RobotLoadTest, NonexistentFileIsAnError) {
   auto r = Robot::load("/nonexistent/robot.urdf");
   ASSERT_FALSE(r.ok());
@@ -475,11 +505,10 @@ TEST(RobotLoadTest, ConventionViolationsAreErrors) {
   const std::vector<Case> cases = {
       {one_joint_mjcf(kGoodMotor, ""), "no site named 'tool'"},
       {one_joint_mjcf(""), "no actuators"},
-      {one_joint_mjcf("<motor name=\"m\" joint=\"j\"/>"), "actuator 'm': must be named after its joint 'j'"},
-      {one_joint_mjcf("<motor name=\"j\" joint=\"j\" gear=\"10\"/>"), "must be a torque motor"},
-      {one_joint_mjcf("<position name=\"j\" joint=\"j\" kp=\"10\"/>"), "must be a torque motor"},
+      {one_joint_mjcf("<motor name=\"j\" joint=\"j\" gear=\"10\"/>"), "gear 10 and gain 1 scale the command"},
+      {one_joint_mjcf("<position name=\"j\" joint=\"j\" kp=\"10\"/>"), "a position servo"},
       {one_joint_mjcf("<motor name=\"j\" joint=\"j\" ctrllimited=\"true\" ctrlrange=\"-1 2\"/>"),
-       "ctrlrange must be symmetric"},
+       "ctrlrange [-1, 2] is not symmetric"},
       {one_joint_mjcf(kGoodMotor, "<site name=\"tool\"/>",
                       "<custom><numeric name=\"velocity_limit:k\" data=\"1\"/></custom>"),
        "'k' is not a controlled joint"},

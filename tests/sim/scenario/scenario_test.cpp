@@ -112,6 +112,12 @@ TEST(ScenarioTest, DefaultsAndResolution) {
   EXPECT_EQ(s->band, 1e-4);
   EXPECT_EQ(*s->profile.duration, 2.0);
   EXPECT_EQ(s->controller.kd, (std::vector<double>{10, 12}));
+  EXPECT_EQ(s->tool, "tool");  // the robot's site named "tool"
+  const std::string base = kMinimal;
+  auto named = parse_scenario(base + "tool: attachment_site\n", "dir/x.yaml", "/base");
+  ASSERT_TRUE(named) << named.error().message;
+  EXPECT_EQ(named->tool, "attachment_site");
+  EXPECT_EQ(error_of(base + "tool: ''\n"), "s.yaml:6: tool: empty (the name of the robot's tool site)");
 }
 
 TEST(ScenarioTest, ControllerNamesRoundTripForEveryController) {
@@ -160,9 +166,9 @@ TEST(ScenarioTest, ControllerTypeIsReadFromTheRegistry) {
 TEST(ScenarioTest, ErrorsNameFileLineAndKeyPath) {
   const std::string base = kMinimal;
   EXPECT_EQ(error_of(base + "vmaxx: 3\n"),
-            "s.yaml:6: vmaxx: unknown key (known here: name, robot, start, goal, path, profile, controller, payload, "
-            "compliance, disturbances, render, timestep, control_period, hold, band, contacts, tool_error_bound, "
-            "checks)");
+            "s.yaml:6: vmaxx: unknown key (known here: name, robot, tool, start, goal, path, profile, controller, "
+            "payload, compliance, disturbances, render, timestep, control_period, hold, band, contacts, "
+            "tool_error_bound, checks)");
   EXPECT_EQ(
       error_of("robot: a.xml\nstart: [0]\ngoal: [1]\nprofile: {type: quintic, vmaxx: 1}\ncontroller: {kp: 1, kd: 1}\n"),
       "s.yaml:4: profile.vmaxx: unknown key (known here: type, duration, vmax, amax, jmax, weight_time, "

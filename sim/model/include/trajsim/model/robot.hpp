@@ -1,16 +1,18 @@
 // Robot: an immutable MuJoCo model plus the metadata trajsim needs (joint
 // names and limits, the tool site). Runs share the model and own their mjData.
 //
-// Conventions every trajsim model follows (checked when loading):
+// Conventions every trajsim model follows (checked when loading, every problem reported at
+// once: model_inspection.hpp, `trajsim inspect`):
 //   - each controlled joint (hinge or slide) is driven by one torque motor:
 //     an actuator with a joint transmission, gear 1, fixed gain 1, no bias and
-//     no activation, named after its joint; actuators are listed in joint
-//     order, so controlled joint i is actuator i. Other joints are passive;
+//     no activation, whatever its name; the controlled joints are listed in
+//     model order, each with its actuator (JointInfo::actuator_id). Other
+//     hinges and slides are passive;
 //   - a symmetric ctrlrange [-effort, effort] is the effort limit; an
 //     actuator without ctrllimited has no limit (+inf);
 //   - velocity limits are MJCF custom numerics <numeric name="velocity_limit:JOINT"
 //     data="V"/> in [rad/s] or [m/s]; a joint without one has no limit (+inf);
-//   - the tool is a site named "tool".
+//   - the tool is a site named "tool", or as the loader is told (a scenario's `tool:` key).
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -21,6 +23,7 @@
 #include <vector>
 
 #include "trajsim/planners/result.hpp"
+#include "trajsim/model/model_inspection.hpp"
 #include "trajsim/model/urdf_import.hpp"
 
 namespace trajsim::sim {
@@ -39,7 +42,7 @@ enum class JointType { revolute, prismatic };
 /// One controlled (actuated) joint and its limits. Units are [rad] for
 /// revolute joints and [m] for prismatic ones (and their rates and efforts).
 struct JointInfo {
-  /// Joint name, which is also its actuator's name.
+  /// Joint name (its actuator's may differ).
   std::string name;
   /// Revolute (MuJoCo hinge) or prismatic (MuJoCo slide).
   JointType type = JointType::revolute;
@@ -80,20 +83,31 @@ struct PassiveJointInfo {
   double damping = 0.0;
 };
 
+/// The tool site's name unless a scenario's `tool:` key says otherwise.
+inline constexpr const char* kDefaultToolSite = "tool";
+
 /// An immutable robot model. Copies are cheap and share the same mjModel.
 class Robot {
  public:
   /// Loads a robot from a file, by extension: ".xml" is MJCF (mj_loadXML),
-  /// ".urdf" goes through import_urdf_file. Errors name the file.
-  static Result<Robot> load(const std::string& path);
+  /// ".urdf" goes through import_urdf_file; the tool is the site named `tool_site`. Errors
+  /// name the file, and a model that breaks the conventions gets every problem at once
+  /// (model_inspection.hpp).
+  static Result<Robot> load(const std::string& path, const std::string& tool_site = kDefaultToolSite);
+
+  /// What the model in the file offers and lacks (trajsim inspect): compiled, not checked.
+  /// Errors: the file cannot be read or compiled.
+  static Result<ModelReport> inspect(const std::string& path, const std::string& tool_site = kDefaultToolSite);
 
   /// Compiles MJCF text. Relative file names in it resolve against the working
   /// directory; `source` names the text in errors and is the fallback name.
-  static Result<Robot> from_mjcf_string(const std::string& xml, const std::string& source = "MJCF string");
+  static Result<Robot> from_mjcf_string(const std::string& xml, const std::string& source = "MJCF string",
+                                        const std::string& tool_site = kDefaultToolSite);
 
   /// Compiles MJCF text whose assets are held in memory (the URDF importer's
   /// output), through MuJoCo's virtual file system: nothing touches the disk.
-  static Result<Robot> from_mjcf(const MjcfModel& mjcf, const std::string& source = "MJCF model");
+  static Result<Robot> from_mjcf(const MjcfModel& mjcf, const std::string& source = "MJCF model",
+                                 const std::string& tool_site = kDefaultToolSite);
 
   /// A copy of this robot carrying a point mass [kg] at the tool site, merged
   /// into the tool's body (mass, centre of mass and inertia by the parallel-axis
@@ -147,7 +161,7 @@ class Robot {
   /// velocity, mj_forward already run (site and body poses are valid).
   DataPtr make_data() const;
 
-  /// The controlled joints, in actuator order.
+  /// The controlled joints, in model order.
   const std::vector<JointInfo>& joints() const { return joints_; }
 
   /// Number of controlled joints (== actuators, == mjModel::nu).
@@ -171,13 +185,14 @@ class Robot {
 
   /// Id of the tool site in mjModel (site_* arrays, mjData::site_xpos).
   int tool_site_id() const { return tool_site_id_; }
-  /// Name of the tool site ("tool").
+  /// Name of the tool site ("tool" unless the loader was given another).
   const std::string& tool_site_name() const { return tool_site_name_; }
 
  private:
   Robot() = default;
   // takes ownership of `m`, checks the conventions, reads the metadata
-  static Result<Robot> from_model(mjModel* m, const std::string& source, const std::string& fallback_name);
+  static Result<Robot> from_model(mjModel* m, const std::string& source, const std::string& fallback_name,
+                                  const std::string& tool_site);
 
   std::shared_ptr<const mjModel> model_;
   std::string name_;

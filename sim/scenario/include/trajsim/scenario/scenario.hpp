@@ -266,6 +266,7 @@ struct Scenario {
   std::string path;           //!< the file it came from ("" for text)
   std::string text;           //!< the YAML text as read (stored in run.h5)
   std::string robot;          //!< robot file, resolved against the scenario's directory
+  std::string tool = "tool";  //!< `tool:` the robot's site that is the tool (default "tool")
   std::vector<double> start;  //!< start joint position (path scenarios: the first joint via point)
   std::vector<double> goal;   //!< goal joint position (path scenarios: the last joint via point)
   /// `path:` (a Cartesian via-point path instead of start/goal), and what it
