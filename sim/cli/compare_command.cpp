@@ -40,7 +40,8 @@ std::vector<std::string> split(const std::string& s) {
 struct CompareOptions {
   std::string scenario, profiles, out, sweep, pareto;
   bool pareto_runs = false;
-  int jobs = 0;  // 0: the number of CPUs
+  bool self_contained = false;  // --self-contained: report.html carries its media
+  int jobs = 0;                 // 0: the number of CPUs
   RenderFlags render;
 };
 
@@ -118,6 +119,9 @@ int run_compare(const CompareOptions& o) {
   const bool rendering = o.render.render || o.render.frames;
   auto render = render_options(o.render, *s);
   if (!render) return fail("compare", render.error());
+  if (o.self_contained && !rendering) {
+    return fail("compare", Error{"--self-contained: only with --render (it is how report.html carries its media)"});
+  }
   if (rendering && !o.sweep.empty()) {
     return fail("compare", Error{"--render with --sweep: render one comparison at a time (its DIR/KEY=V/)"});
   }
@@ -159,7 +163,10 @@ int run_compare(const CompareOptions& o) {
   auto lock = sim::DirectoryLock::acquire(out);
   if (!lock) return fail("compare", lock.error());
   render->cancel = cancel;
-  auto pictures = sim::render_comparison(*s, *c, out, *render);
+  std::vector<sim::ReportCheck> checks;
+  for (const auto& r : sim::evaluate_checks(*s, *c)) checks.push_back({r.name, r.passed, r.message});
+  render->self_contained_report = o.self_contained;
+  auto pictures = sim::render_comparison(*s, *c, out, *render, checks);
   if (!pictures && sim::interrupted(cancel)) {
     return fail_or_interrupted("compare", pictures.error(), cancel,
                                "the comparison is complete; no picture was left half-made");
@@ -198,7 +205,9 @@ std::function<int()> add_compare_command(CLI::App& app) {
       "--pareto-runs also runs each optimum on the robot (DIR/pareto/W_J=<w>/{run.h5,summary.json})\n"
       "and adds what it measured to pareto.{csv,md}: path deviation, tool error, ringing at T, settling.\n"
       "--render then writes each run's video.mp4 and plots/, DIR/side_by_side.mp4 (every profile\n"
-      "on one clock) and DIR/report.html, all from the recorded runs.\n"
+      "on one clock) and DIR/report.html, all from the recorded runs: the inputs, the model's modes,\n"
+      "the scenario's checks with pass/FAIL, the tables, the plots (a path scenario's tool path and\n"
+      "Pareto front among them); --self-contained carries the plots and videos inside the page.\n"
       "--sweep KEY=V1,V2,... runs every value with every profile on the engine of `trajsim sweep`\n"
       "(run r0000 the first value and profile, the profile changing fastest): DIR/plan.json,\n"
       "DIR/runs/<run>/{run.h5,summary.json}, DIR/sweep.{csv,json,md}, and per value the comparison\n"
@@ -220,6 +229,8 @@ std::function<int()> add_compare_command(CLI::App& app) {
   cmd->add_option("--sweep", o->sweep,
                   "KEY=V1,V2,...: one comparison per value of a scenario key, e.g. profile.jmax=20,40,80");
   add_render_flags(*cmd, o->render);
+  cmd->add_flag("--self-contained", o->self_contained,
+                "with --render: report.html carries its plots and videos inside (data: URIs), one file to send");
   return [o] { return run_compare(*o); };
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <initializer_list>
 #include <limits>
 
@@ -441,8 +442,109 @@ Result<std::vector<std::string>> write_run_plots(const RunData& run, const PlotI
     end_plot();
   }
 
+  // a path scenario's tool path: the intended curve, the reference's and the simulated tool, in
+  // the XY plane (equal scales) and in 3-D [mm]; last, so no axis setting needs restoring
+  if (!info.curve.empty() && run.tool.rows == n && run.tool_ref.rows == n) {
+    script += "$curve << EOD\n";
+    for (std::size_t k : decimated(info.curve.size(), options.max_points)) {
+      const auto& p = info.curve[k];
+      script += num(1e3 * p[0]) + " " + num(1e3 * p[1]) + " " + num(1e3 * p[2]) + "\n";
+    }
+    script += "EOD\n$toolpath << EOD\n";
+    for (std::size_t r : decimated(n, options.max_points)) {
+      for (std::size_t c = 0; c < 3; ++c) script += num(1e3 * run.tool_ref(r, c)) + " ";
+      for (std::size_t c = 0; c < 3; ++c) script += num(1e3 * run.tool(r, c)) + (c < 2 ? " " : "\n");
+    }
+    script += "EOD\n";
+    outputs.emplace_back((fs::path(dir) / "tool_path.png").string());
+    paths.push_back(outputs.back().final_path());
+    script += terminal(options, 3) + "set output " + dq(outputs.back().temp_path()) + "\n";
+    script += "set multiplot layout 1,2 title " +
+              dq(info.title + "\ntool path: the intended curve, the reference's tool and the simulated tool") + "\n";
+    script += "unset arrow\nset autoscale xy\nset xlabel 'x [mm]'\nset ylabel 'y [mm]'\nset size ratio -1\n";
+    const std::string curves =
+        " using 1:2%s with lines lw 4 lc rgb '#2ca02c' title 'intended curve', $toolpath using 1:2%s with lines lw 1.5 "
+        "dt 2 lc rgb '#1f77b4' title 'reference', '' using 4:5%s with lines lw 1 lc rgb " +
+        std::string("'") + kMeasuredColour + "' title 'simulated'\n";
+    auto with = [&](const char* third, const char* third_m) {
+      std::string c = curves;
+      c.replace(c.find("%s"), 2, third);
+      c.replace(c.find("%s"), 2, third);
+      c.replace(c.find("%s"), 2, third_m);
+      return c;
+    };
+    script += "set title 'XY plane (top view)'\nplot $curve" + with("", "") + "set size noratio\n";
+    script +=
+        "set title '3-D (equal scales)'\nset zlabel 'z [mm]'\nset view 60, 30\nset view equal xyz\n"
+        "set ticslevel 0\n";
+    script += "splot $curve" + with(":3", ":6");
+    script += "unset multiplot\nset output\n";
+  }
+
   if (auto e = run_gnuplot(script, outputs)) return Error{dir + ": " + e->message};
   return paths;
+}
+
+Result<std::string> write_pareto_plot(const std::string& pareto_csv, const std::string& title, const std::string& dir,
+                                      const PlotOptions& options) {
+  std::ifstream in(pareto_csv);
+  if (!in) return Error{pareto_csv + ": cannot read"};
+  // trajsim's own CSV: no quoted fields
+  const auto split = [](const std::string& line) {
+    std::vector<std::string> f;
+    for (std::size_t start = 0;;) {
+      const std::size_t comma = line.find(',', start);
+      f.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+      if (comma == std::string::npos) return f;
+      start = comma + 1;
+    }
+  };
+  std::string header;
+  std::getline(in, header);
+  // the columns by their key (the header's fields are `key [unit]`)
+  std::vector<std::string> names;
+  for (const std::string& field : split(header)) names.push_back(field.substr(0, field.find(" [")));
+  const auto column = [&](const char* key) -> std::optional<std::size_t> {
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (names[i] == key) return i;
+    return std::nullopt;
+  };
+  const auto w = column("weight_jerk"), t = column("execution_time"), j = column("jerk_integral");
+  if (!w || !t || !j) return Error{pareto_csv + ": no weight_jerk, execution_time and jerk_integral columns"};
+  const auto dev = column("path_max_deviation");
+  std::string data = "$pareto << EOD\n";
+  int rows = 0;
+  for (std::string line; std::getline(in, line);) {
+    const std::vector<std::string> f = split(line);
+    if (f.size() < names.size()) continue;
+    const auto value = [&](std::size_t i) { return f[i].empty() ? std::string("NaN") : f[i]; };
+    data += value(*t) + " " + value(*j) + " " + value(*w) + " " + (dev ? value(*dev) : "NaN") + "\n";
+    ++rows;
+  }
+  data += "EOD\n";
+  if (rows == 0) return Error{pareto_csv + ": no rows"};
+  if (auto e = make_dir(dir)) return *e;
+  std::vector<AtomicPath> outputs;
+  outputs.emplace_back((fs::path(dir) / "pareto.png").string());
+  std::string script = std::string(kPreamble) + data + terminal(options, dev ? 4 : 2) + "set output " +
+                       dq(outputs.back().temp_path()) + "\n";
+  script += "set multiplot layout " + std::string(dev ? "2" : "1") + ",1 title " +
+            dq(title + "\nthe bspline5 optimum per jerk weight W_J (labels): execution time against jerk") + "\n";
+  script += "set xlabel 'execution time [s]'\nset ylabel " +
+            dq("sum over the joints of the integral of jerk^2 [rad^2/s^5]") +
+            "\nset logscale y\nset offsets graph 0.05, graph 0.15, graph 0.1, graph 0.1\n";
+  script +=
+      "plot $pareto using 1:2 with linespoints pt 7 lw 1.5 lc rgb '#1f77b4' title 'optimum', '' using 1:2:(sprintf('W_J %g', $3)) "
+      "with labels offset 1,0.6 left font ',8' notitle\n";
+  if (dev) {
+    script += "unset logscale y\nset ylabel 'path max deviation [mm]'\n";
+    script +=
+        "plot $pareto using 1:($4*1e3) with linespoints pt 7 lw 1.5 lc rgb '#d95f02' title 'simulated', '' "
+        "using 1:($4*1e3):(sprintf('W_J %g', $3)) with labels offset 1,0.6 left font ',8' notitle\n";
+  }
+  script += "unset multiplot\nset output\n";
+  if (auto e = run_gnuplot(script, outputs)) return Error{dir + ": " + e->message};
+  return outputs.back().final_path();
 }
 
 Result<std::vector<std::string>> write_comparison_plots(std::span<const SettlingSeries> series, double band,

@@ -43,8 +43,9 @@ constexpr double kMoveTolerance = 1e-6;
 // poses sampled per run when fitting the automatic camera
 constexpr std::size_t kFitPoses = 200;
 // plot files of a run, in report order (plots.hpp)
-constexpr const char* kRunPlots[] = {"tool_deviation.png", "q.png",     "qd.png",     "qdd.png",
-                                     "jerk.png",           "error.png", "torque.png", "deflection.png"};
+constexpr const char* kRunPlots[] = {
+    "tool_deviation.png", "tool_path.png", "q.png",      "qd.png",         "qdd.png",
+    "jerk.png",           "error.png",     "torque.png", "deflection.png", "tool_acceleration.png"};
 
 std::string where(const Scenario& s) { return s.path.empty() ? s.name : s.path; }
 
@@ -590,6 +591,69 @@ Decorations results_panel(const std::vector<RecordedRun>& runs) {
   return d;
 }
 
+// numbers as "a, b, c" (the units are the caller's)
+std::string list_of(const std::vector<double>& v) {
+  std::string out;
+  for (double x : v) {
+    if (!out.empty()) out += ", ";
+    out += format_value("%.6g", x);
+  }
+  return out;
+}
+
+// the scenario's inputs, resolved, for the report: what a reviewer checks first
+std::vector<std::pair<std::string, std::string>> scenario_inputs(const Scenario& s, const Robot& plant,
+                                                                 const RunData& first) {
+  std::vector<std::pair<std::string, std::string>> in;
+  std::string joints;
+  for (const auto& j : plant.joints()) {
+    if (!joints.empty()) joints += ", ";
+    joints += j.name;
+    joints += j.type == JointType::prismatic ? " [m]" : " [rad]";
+  }
+  in.push_back({"robot", s.robot + " (" + plant.name() + ", tool site '" + s.tool + "')"});
+  in.push_back({"joints", joints});
+  std::string effort;
+  for (const auto& j : plant.joints()) {
+    if (!effort.empty()) effort += ", ";
+    effort += std::isfinite(j.effort_limit) ? format_value("%.4g", j.effort_limit) : "none";
+  }
+  in.push_back({"effort limits [N·m or N]", effort});
+  in.push_back({"controller", first.attributes.controller + " " + first.attributes.gains});
+  if (s.cartesian) {
+    in.push_back({"move", "path: " + std::to_string(s.cartesian->joints.size()) +
+                              " Cartesian via points (their IK the joint via points); W_T " +
+                              format_value("%.6g", s.profile.weight_time) + " 1/s, W_J " +
+                              format_value("%.6g", s.profile.weight_jerk)});
+  } else {
+    in.push_back({"start", list_of(s.start)});
+    in.push_back({"goal", list_of(s.goal)});
+  }
+  std::string profile = s.profile.type;
+  if (!s.profile.vmax.empty()) profile += "; vmax " + list_of(s.profile.vmax);
+  if (!s.profile.amax.empty()) profile += "; amax " + list_of(s.profile.amax);
+  if (!s.profile.jmax.empty()) profile += "; jmax " + list_of(s.profile.jmax);
+  if (s.profile.duration) profile += "; duration " + format_value("%.6g s", *s.profile.duration);
+  in.push_back({"profile (the scenario's; each row of the table is its own)", profile});
+  in.push_back({"payload", format_value("%.4g kg", s.payload.mass) + " at the tool; the controller believes " +
+                               format_value("%.4g kg", s.controller.payload_mass)});
+  if (s.compliance.present) {
+    std::string c;
+    if (!s.compliance.stiffness.empty()) c += "stiffness " + list_of(s.compliance.stiffness) + "; ";
+    if (!s.compliance.damping.empty()) c += "damping " + list_of(s.compliance.damping) + "; ";
+    if (s.compliance.frequency_hz) c += format_value("mode %.4g Hz; ", *s.compliance.frequency_hz);
+    if (s.compliance.damping_ratio) c += format_value("damping ratio %.4g; ", *s.compliance.damping_ratio);
+    in.push_back({"compliance", c.empty() ? "the model's own springs" : c.substr(0, c.size() - 2)});
+  }
+  in.push_back({"timestep / control period",
+                format_value("%.6g s", s.timestep) + " / " + format_value("%.6g s", s.control_period)});
+  in.push_back(
+      {"hold window / settling band", format_value("%.6g s", s.hold) + " / " + format_value("%.6g mm", 1e3 * s.band)});
+  in.push_back({"tool error bound (verdict)", format_value("%.6g mm", 1e3 * s.tool_error_bound)});
+  in.push_back({"MuJoCo, trajsim", first.attributes.mujoco_version + ", " + first.attributes.trajsim_version});
+  return in;
+}
+
 PlotInfo plot_info(const Scenario& s, const Robot& plant, const RecordedRun& run) {
   PlotInfo info;
   info.title = s.name + " / " + run.label() + " / " + run.data().attributes.controller;
@@ -603,6 +667,9 @@ PlotInfo plot_info(const Scenario& s, const Robot& plant, const RecordedRun& run
     info.passive_prismatic.push_back(p.type == JointType::prismatic);
   }
   info.series_spring = series_springs(plant);
+  if (s.cartesian) {
+    for (const auto& p : s.cartesian->glyph.curve) info.curve.push_back({p.x(), p.y(), p.z()});
+  }
   info.move_duration = run.move_duration();
   info.band = s.band;
   if (run.summary()) {
@@ -728,7 +795,7 @@ Result<RenderOutputs> render_run(const Scenario& s, const std::string& run_dir, 
 }
 
 Result<ComparisonRenderOutputs> render_comparison(const Scenario& s, const Comparison& c, const std::string& out_dir,
-                                                  const RenderOptions& o) {
+                                                  const RenderOptions& o, const std::vector<ReportCheck>& checks) {
   if (auto e = check_options(o, true)) return *e;
   if (c.rows.empty()) return Error{out_dir + ": the comparison has no runs"};
   ComparisonRenderOutputs out;
@@ -807,8 +874,27 @@ Result<ComparisonRenderOutputs> render_comparison(const Scenario& s, const Compa
     out.plots = std::move(plots).value();
   }
 
+  // a path comparison's Pareto front (pareto.csv, written by compare)
+  std::string pareto;
+  if (o.plots && fs::exists(fs::path(out_dir) / "pareto.csv")) {
+    if (interrupted(o.cancel)) return Error{kInterrupted};
+    auto p = write_pareto_plot((fs::path(out_dir) / "pareto.csv").string(), s.name,
+                               (fs::path(out_dir) / "plots").string());
+    if (!p) return p.error();
+    pareto = "plots/pareto.png";
+  } else if (fs::exists(fs::path(out_dir) / "plots" / "pareto.png")) {
+    pareto = "plots/pareto.png";
+  }
+
   // the report links whatever exists now (also outputs of an earlier render)
   ReportInput report;
+  report.inputs = scenario_inputs(s, *plant, runs.front().data());
+  report.scenario_text = s.text;
+  report.has_checks = !s.checks.empty();
+  report.checks = checks;
+  report.pareto_plot = pareto;
+  report.embed = o.self_contained_report;
+  report.base_dir = out_dir;
   report.scenario = s.name;
   report.robot = plant->name();
   report.controller = runs.front().data().attributes.controller;

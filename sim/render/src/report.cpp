@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "trajsim/io/atomic_path.hpp"
 #include "trajsim/io/text.hpp"
@@ -30,15 +32,85 @@ std::string url(const std::string& path) {
   return xml_escape(out);
 }
 
-std::string figure(const std::string& src, const std::string& caption) {
-  return "<figure><a href=\"" + url(src) + "\"><img src=\"" + url(src) + "\" alt=\"" + xml_escape(caption) +
-         "\"></a><figcaption>" + xml_escape(caption) + "</figcaption></figure>\n";
+// where a file's bytes come from in the page: its relative link, or (embedded) a data: URI
+struct Links {
+  bool embed = false;
+  std::string base_dir;
+  std::string operator()(const std::string& path) const {
+    if (!embed) return url(path);
+    std::ifstream in(std::filesystem::path(base_dir) / path, std::ios::binary);
+    if (!in) return url(path);  // left as a link: the page's script marks it missing
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    const std::string ext = std::filesystem::path(path).extension().string();
+    const char* mime = ext == ".png" ? "image/png" : ext == ".mp4" ? "video/mp4" : "application/octet-stream";
+    return std::string("data:") + mime + ";base64," + base64(bytes.str());
+  }
+};
+
+// a plot, full size on click (a new tab: the data: URI of an embedded one opens there too)
+std::string figure(const Links& link, const std::string& src, const std::string& caption) {
+  const std::string target = link(src);
+  return "<figure><a href=\"" + target + "\" target=\"_blank\"><img src=\"" + target + "\" alt=\"" +
+         xml_escape(caption) + "\" title=\"click: full size\"></a><figcaption>" + xml_escape(caption) +
+         "</figcaption></figure>\n";
 }
 
-std::string video(const std::string& src, const std::string& caption) {
-  return "<figure class=\"video\"><video controls muted loop preload=\"metadata\" src=\"" + url(src) +
-         "\"></video><figcaption>" + xml_escape(caption) + " &middot; <a href=\"" + url(src) +
-         "\">download</a></figcaption></figure>\n";
+std::string video(const Links& link, const std::string& src, const std::string& caption) {
+  const std::string target = link(src);
+  return "<figure class=\"video\"><video controls muted loop preload=\"metadata\" src=\"" + target +
+         "\"></video><figcaption>" + xml_escape(caption) +
+         (link.embed ? "" : " &middot; <a href=\"" + target + "\">download</a>") + "</figcaption></figure>\n";
+}
+
+// a list of numbers as text
+std::string numbers(const std::vector<double>& v, const char* format = "%.4g") {
+  std::string out;
+  for (double x : v) {
+    if (!out.empty()) out += ", ";
+    out += format_value(format, x);
+  }
+  return out.empty() ? "&ndash;" : out;
+}
+
+// the model group of a summary: springs, natural frequencies, closed-loop modes
+std::string model_section(const std::optional<ModelSummary>& model) {
+  std::string h = "<h2 id=\"model\">Model</h2>\n";
+  if (!model) return h + "<p class=\"meta\">the runs' summaries carry no model group</p>\n";
+  if (model->passive_joints.empty()) {
+    return h +
+           "<p>Rigid: no passive joint, so no structural mode; the residual vibration is the closed loop's "
+           "own (the controller against the rigid-body dynamics).</p>\n";
+  }
+  h += "<table class=\"inputs\"><thead><tr><th>passive joint</th><th>stiffness</th><th>damping</th>"
+       "<th>static deflection at the goal</th></tr></thead><tbody>\n";
+  for (std::size_t i = 0; i < model->passive_joints.size(); ++i) {
+    h += "<tr><td>" + xml_escape(model->passive_joints[i]) + "</td><td>" +
+         format_value("%.6g", i < model->stiffness.size() ? model->stiffness[i] : NAN) + "</td><td>" +
+         format_value("%.6g", i < model->damping.size() ? model->damping[i] : NAN) + "</td><td>" +
+         format_value("%.4g", i < model->static_deflection.size() ? model->static_deflection[i] : NAN) + "</td></tr>\n";
+  }
+  h += "</tbody></table>\n<p class=\"meta\">units: N&middot;m/rad (N/m), N&middot;m&middot;s/rad (N&middot;s/m), "
+       "rad (m)</p>\n<table class=\"inputs\"><tbody>\n";
+  h += "<tr><td>natural frequencies, motors locked, at the goal [Hz]</td><td>" + numbers(model->natural_frequencies) +
+       "</td></tr>\n";
+  h += "<tr><td>the same at the start [Hz]</td><td>" + numbers(model->natural_frequencies_start) + "</td></tr>\n";
+  h += "<tr><td>motors free, at the goal [Hz]</td><td>" + numbers(model->natural_frequencies_free) + "</td></tr>\n";
+  h += "</tbody></table>\n";
+  if (model->closed_loop) {
+    const ModeTable& g = model->closed_loop->goal;
+    h += "<p>Closed-loop modes at the goal (the robot and its controller linearized about rest):</p>\n"
+         "<table class=\"inputs\"><thead><tr><th>damped frequency [Hz]</th><th>natural frequency [Hz]</th>"
+         "<th>damping ratio</th><th>tool gain [m/rad]</th></tr></thead><tbody>\n";
+    for (std::size_t i = 0; i < g.frequency.size(); ++i) {
+      h += "<tr><td>" + format_value("%.4g", g.frequency[i]) + "</td><td>" +
+           format_value("%.4g", i < g.natural_frequency.size() ? g.natural_frequency[i] : NAN) + "</td><td>" +
+           format_value("%.3g", i < g.damping_ratio.size() ? g.damping_ratio[i] : NAN) + "</td><td>" +
+           format_value("%.3g", i < g.tool_gain.size() ? g.tool_gain[i] : NAN) + "</td></tr>\n";
+    }
+    h += "</tbody></table>\n";
+  }
+  return h;
 }
 
 // a plot's caption: its file name without the extension
@@ -53,10 +125,17 @@ table { border-collapse: collapse; margin: 1em 0; font-variant-numeric: tabular-
 th, td { padding: 0.35em 0.7em; border-bottom: 1px solid #d0d7de; text-align: right; }
 th { background: #eef1f4; } td:first-child, th:first-child { text-align: left; }
 tr.best td { font-weight: 600; background: #e6f4ea; } tr.failed td { color: #b3261e; }
-.grid { display: grid; grid-template-columns: repeat(auto-fill, minmax(520px, 1fr)); gap: 1em; }
+.grid { display: grid; grid-template-columns: minmax(0, 1fr); gap: 1.5em; }
+figure img { max-width: 1200px; } figure video { max-width: 1280px; }
 figure { margin: 0; } figure img, figure video { width: 100%; height: auto; border: 1px solid #d0d7de;
         background: #fff; } figcaption { color: #57606a; font-size: 0.9em; }
 .missing { color: #b3261e; font-weight: 600; }
+table.inputs td, table.inputs th { text-align: left; } tr.fail td { color: #b3261e; font-weight: 600; }
+pre { white-space: pre-wrap; background: #f0f2f5; padding: 0.8em; border: 1px solid #d0d7de; font-size: 0.85em; }
+th { font-size: 0.9em; } table#comparison td, table#bound td { white-space: nowrap; }
+table#comparison, table#bound { font-size: 0.9em; } table#comparison th, table#comparison td { padding: 0.3em 0.45em; }
+.wide { overflow-x: auto; max-width: 100%; }
+table.inputs td { overflow-wrap: anywhere; }
 .definitions dt { font-weight: 600; margin-top: 0.4em; } .definitions dd { margin: 0 0 0 1.5em; color: #3d444d; }
 )";
 
@@ -71,18 +150,28 @@ window.addEventListener('load', function () {
     note.textContent = 'image not found: ' + im.getAttribute('src');
     im.parentNode.insertBefore(note, im.nextSibling);
   }
+  var page = document.scrollingElement || document.documentElement;
+  document.body.setAttribute('data-horizontal-overflow', String(page.scrollWidth - page.clientWidth));
   document.body.setAttribute('data-images-loaded', String(ok));
   document.body.setAttribute('data-images-total', String(imgs.length));
 });
 )";
+
+// a column's heading as HTML: the Markdown escapes of | dropped
+std::string heading(const char* key) {
+  std::string t;
+  for (const char* c = result_column(key).heading; *c; ++c)
+    if (*c != '\\') t += *c;
+  return xml_escape(t);
+}
 
 // the columns' definitions, in the registry's words (trajsim metrics, docs/ARCHITECTURE.md)
 std::string definitions(const std::vector<const char*>& keys) {
   std::string h = "<details class=\"definitions\"><summary>What the columns mean</summary>\n<dl>\n";
   for (const char* k : keys) {
     const ResultColumn& c = result_column(k);
-    h += "<dt>" + xml_escape(c.heading) + " <code>" + xml_escape(c.key) + "</code></dt><dd>" +
-         xml_escape(c.definition) + "</dd>\n";
+    h += "<dt>" + heading(k) + " <code>" + xml_escape(c.key) + "</code></dt><dd>" + xml_escape(c.definition) +
+         "</dd>\n";
   }
   return h + "</dl>\n</details>\n";
 }
@@ -100,6 +189,45 @@ std::string report_html(const ReportInput& in) {
        format_value("%.4g", 1e3 * in.band) + " mm &middot; hold " + format_value("%.4g", in.hold) + " s" +
        (in.generator.empty() ? "" : " &middot; " + xml_escape(in.generator)) + "</p>\n";
 
+  const Links link{in.embed, in.base_dir};
+  h += "<nav class=\"meta\"><a href=\"#inputs\">inputs</a> &middot; <a href=\"#model\">model</a> &middot; "
+       "<a href=\"#checks\">checks</a> &middot; <a href=\"#comparison-table\">comparison</a>";
+  for (const auto& run : in.runs)
+    h += " &middot; <a href=\"#" + url(run.row.summary.profile) + "\">" + xml_escape(run.row.summary.profile) + "</a>";
+  h += "</nav>\n";
+
+  // the inputs: the figures, then the scenario as given
+  h += "<h2 id=\"inputs\">Inputs</h2>\n<table class=\"inputs\"><tbody>\n";
+  for (const auto& [label, value] : in.inputs) {
+    h += "<tr><td>" + xml_escape(label) + "</td><td>" + xml_escape(value) + "</td></tr>\n";
+  }
+  h += "</tbody></table>\n";
+  if (!in.scenario_text.empty()) {
+    h += "<details><summary>the scenario file as given</summary>\n<pre>" + xml_escape(in.scenario_text) +
+         "</pre></details>\n";
+  }
+
+  // the model's modes (the robot is the same in every run)
+  h += model_section(in.runs.empty() ? std::optional<ModelSummary>() : in.runs.front().row.summary.model);
+
+  // the checks
+  h += "<h2 id=\"checks\">Checks</h2>\n";
+  if (!in.has_checks) {
+    h += "<p class=\"meta\">The scenario has no <code>checks:</code>; add some to make this comparison a test "
+         "(trajsim check).</p>\n";
+  } else {
+    std::size_t passed = 0;
+    for (const auto& c : in.checks) passed += c.passed;
+    h += "<p>" + std::to_string(passed) + " passed, " + std::to_string(in.checks.size() - passed) +
+         " failed.</p>\n<table id=\"checks-table\" class=\"inputs\"><thead><tr><th>check</th><th>result</th>"
+         "<th>measured</th></tr></thead><tbody>\n";
+    for (const auto& c : in.checks) {
+      h += std::string("<tr class=\"") + (c.passed ? "pass" : "fail") + "\"><td><code>" + xml_escape(c.name) +
+           "</code></td><td>" + (c.passed ? "pass" : "FAIL") + "</td><td>" + xml_escape(c.message) + "</td></tr>\n";
+    }
+    h += "</tbody></table>\n";
+  }
+
   // the table; the shortest cycle (move + settling) is highlighted
   std::optional<std::size_t> best;
   for (std::size_t i = 0; i < in.runs.size(); ++i) {
@@ -107,8 +235,9 @@ std::string report_html(const ReportInput& in) {
     if (r.summary.ok && r.cycle_time && (!best || *r.cycle_time < *in.runs[*best].row.cycle_time)) best = i;
   }
   const auto& columns = result_tables::report_html;
-  h += "<h2>Comparison</h2>\n<table id=\"comparison\">\n<thead><tr><th>profile</th><th>ok</th>";
-  for (const char* k : columns) h += "<th>" + xml_escape(result_column(k).heading) + "</th>";
+  h +=
+      "<h2 id=\"comparison-table\">Comparison</h2>\n<div class=\"wide\"><table id=\"comparison\">\n<thead><tr><th>profile</th><th>ok</th>";
+  for (const char* k : columns) h += "<th>" + heading(k) + "</th>";
   h += "</tr></thead>\n<tbody>\n";
   for (std::size_t i = 0; i < in.runs.size(); ++i) {
     const auto& s = in.runs[i].row.summary;
@@ -118,7 +247,7 @@ std::string report_html(const ReportInput& in) {
     for (const char* k : columns) h += "<td>" + html_cell(result_column(k), s) + "</td>";
     h += "</tr>\n";
   }
-  h += "</tbody>\n</table>\n";
+  h += "</tbody>\n</table></div>\n";
   if (best) {
     h += "<p class=\"meta\">The highlighted row (" + xml_escape(in.runs[*best].row.summary.profile) +
          ") has the shortest cycle (move + settling) of the runs that completed and settled.</p>\n";
@@ -135,7 +264,7 @@ std::string report_html(const ReportInput& in) {
          "limit); each profile's move and cycle as multiples of its</p>\n<table id=\"bound\">\n<thead><tr><th>"
          "profile</th><th>move / " +
          kTimeOptimalProfile + "</th><th>cycle / " + kTimeOptimalProfile + "</th>";
-    for (const char* k : bound_columns) h += "<th>" + xml_escape(result_column(k).heading) + "</th>";
+    for (const char* k : bound_columns) h += "<th>" + heading(k) + "</th>";
     h += "</tr></thead>\n<tbody>\n";
     for (const auto& r : rows.rows) {
       if (!r.summary.ok) continue;
@@ -147,28 +276,56 @@ std::string report_html(const ReportInput& in) {
     h += "</tbody>\n</table>\n";
   }
 
+  // the Pareto front of the bspline5 optimum
+  if (!in.pareto_plot.empty()) {
+    h += "<h2>Pareto: execution time against jerk</h2>\n<p class=\"meta\">the bspline5 optimum for each jerk "
+         "weight W_J (pareto.csv, pareto.md)</p>\n<div class=\"grid\">\n" +
+         figure(link, in.pareto_plot, "pareto") + "</div>\n";
+  }
+
   // settling, overlaid
   if (!in.comparison_plots.empty()) {
     h += "<h2>Settling</h2>\n<div class=\"grid\">\n";
-    for (const auto& p : in.comparison_plots) h += figure(p, caption_of(p));
+    for (const auto& p : in.comparison_plots) h += figure(link, p, caption_of(p));
     h += "</div>\n";
   }
   if (!in.side_by_side.empty()) {
     h += "<h2>Side by side</h2>\n<p class=\"meta\">the same move and camera on one clock; a profile that has "
          "finished holds its last recorded state</p>\n";
-    h += video(in.side_by_side, "all profiles");
+    h += video(link, in.side_by_side, "all profiles");
   }
 
   // each profile
   for (const auto& run : in.runs) {
     const std::string& p = run.row.summary.profile;
     h += "<h2 id=\"" + xml_escape(p) + "\">" + xml_escape(p) + "</h2>\n<div class=\"grid\">\n";
-    if (!run.video.empty()) h += video(run.video, p);
-    for (const auto& plot : run.plots) h += figure(plot, p + ": " + caption_of(plot));
+    if (!run.video.empty()) h += video(link, run.video, p);
+    for (const auto& plot : run.plots) h += figure(link, plot, p + ": " + caption_of(plot));
     h += "</div>\n";
   }
   h += "</body>\n</html>\n";
   return h;
+}
+
+std::string base64(std::string_view bytes) {
+  static const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  std::size_t i = 0;
+  for (; i + 2 < bytes.size(); i += 3) {
+    const unsigned v = static_cast<unsigned char>(bytes[i]) << 16 | static_cast<unsigned char>(bytes[i + 1]) << 8 |
+                       static_cast<unsigned char>(bytes[i + 2]);
+    for (int k = 18; k >= 0; k -= 6) out += alphabet[(v >> k) & 63];
+  }
+  if (i < bytes.size()) {
+    unsigned v = static_cast<unsigned char>(bytes[i]) << 16;
+    if (i + 1 < bytes.size()) v |= static_cast<unsigned char>(bytes[i + 1]) << 8;
+    out += alphabet[(v >> 18) & 63];
+    out += alphabet[(v >> 12) & 63];
+    out += i + 1 < bytes.size() ? alphabet[(v >> 6) & 63] : '=';
+    out += '=';
+  }
+  return out;
 }
 
 std::optional<Error> write_report(const std::string& path, const ReportInput& input) {

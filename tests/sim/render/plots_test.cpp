@@ -94,6 +94,43 @@ TEST(PlotsTest, RunPlotsAreEveryPromisedPng) {
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 8);
 }
 
+// a path scenario's run: tool_path.png after the others, XY beside 3-D
+TEST(PlotsTest, APathRunAlsoGetsItsToolPath) {
+  if (!have_gnuplot()) GTEST_SKIP() << "gnuplot is not installed (Debian package gnuplot-nox; tools/install-deps.sh)";
+  const RunData run = synthetic_run();
+  PlotInfo info;
+  info.title = "path";
+  info.move_duration = 1.0;
+  for (int k = 0; k <= 100; ++k)
+    info.curve.push_back({0.5 + 0.1 * std::cos(k * 0.0314), 0.1 * std::sin(k * 0.0314), 0.3});
+  auto paths = write_run_plots(run, info, temp_dir("path"));
+  ASSERT_TRUE(paths) << paths.error().message;
+  ASSERT_EQ(fs::path(paths->back()).filename(), "tool_path.png");
+  EXPECT_EQ(png_size(paths->back()), std::pair(PlotOptions{}.width, 3 * PlotOptions{}.panel_height + 60));
+}
+
+TEST(PlotsTest, TheParetoPlotReadsTheColumnsByName) {
+  if (!have_gnuplot()) GTEST_SKIP() << "gnuplot is not installed (Debian package gnuplot-nox; tools/install-deps.sh)";
+  const std::string dir = temp_dir("pareto");
+  fs::create_directories(dir);
+  std::ofstream(dir + "/pareto.csv") << "weight_time [1/s],weight_jerk [s^5/rad^2],execution_time [s],"
+                                        "jerk_integral [rad^2/s^5],max_jerk [rad/s^3]\n"
+                                        "1,0,2.9,1900,40\n1,0.001,3.47,700,16\n1,0.1,7.5,15,3\n";
+  auto png = write_pareto_plot(dir + "/pareto.csv", "omega", dir + "/plots");
+  ASSERT_TRUE(png) << png.error().message;
+  EXPECT_EQ(png_size(*png), std::pair(PlotOptions{}.width, 2 * PlotOptions{}.panel_height + 60));
+  // with the measured columns of --pareto-runs, a second panel
+  std::ofstream(dir + "/runs.csv") << "weight_jerk [s^5/rad^2],execution_time [s],jerk_integral [rad^2/s^5],"
+                                      "path_max_deviation [m]\n0,2.9,1900,0.0012\n0.1,7.5,15,0.0009\n";
+  auto two = write_pareto_plot(dir + "/runs.csv", "omega", dir + "/plots2");
+  ASSERT_TRUE(two) << two.error().message;
+  EXPECT_EQ(png_size(*two).second, 4 * PlotOptions{}.panel_height + 60);
+  std::ofstream(dir + "/bad.csv") << "a,b\n1,2\n";
+  auto bad = write_pareto_plot(dir + "/bad.csv", "omega", dir + "/plots3");
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.error().message.find("no weight_jerk, execution_time and jerk_integral columns"), std::string::npos);
+}
+
 TEST(PlotsTest, ComparisonPlotsOverlayEveryProfile) {
   if (!have_gnuplot()) GTEST_SKIP() << "gnuplot is not installed (Debian package gnuplot-nox; tools/install-deps.sh)";
   const RunData a = synthetic_run(), b = synthetic_run();

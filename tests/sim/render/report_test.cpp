@@ -97,6 +97,97 @@ TEST(ReportTest, TableEscapesTextAndHighlightsTheShortestCycle) {
   EXPECT_EQ(html.find("https://"), std::string::npos);
 }
 
+// RFC 4648's test vectors (section 10)
+TEST(ReportTest, Base64IsRfc4648) {
+  EXPECT_EQ(base64(""), "");
+  EXPECT_EQ(base64("f"), "Zg==");
+  EXPECT_EQ(base64("fo"), "Zm8=");
+  EXPECT_EQ(base64("foo"), "Zm9v");
+  EXPECT_EQ(base64("foob"), "Zm9vYg==");
+  EXPECT_EQ(base64("fooba"), "Zm9vYmE=");
+  EXPECT_EQ(base64("foobar"), "Zm9vYmFy");
+  // all 256 byte values, against coreutils' base64
+  std::string bytes;
+  for (int i = 0; i < 256; ++i) bytes += static_cast<char>(i);
+  const std::string file = temp_dir("b64") + "/all.bin";
+  std::ofstream(file, std::ios::binary) << bytes;
+  const auto r = run_command("base64 -w0 '" + file + "'");
+  ASSERT_EQ(r.status, 0);
+  EXPECT_EQ(base64(bytes), r.out);
+}
+
+// a design review's sections: the inputs, the model's modes, the checks with pass/fail
+TEST(ReportTest, InputsModesAndChecksAreShown) {
+  ReportInput in;
+  in.scenario = "flex";
+  in.runs.push_back({row("scurve", true, 0.1), "", {}});
+  ModelSummary model;
+  model.passive_joints = {"elbow_spring"};
+  model.stiffness = {20000};
+  model.damping = {10};
+  model.static_deflection = {1.5e-3};
+  model.natural_frequencies = {11.86};
+  ClosedLoopSummary loop;
+  loop.goal.frequency = {10.26};
+  loop.goal.natural_frequency = {10.27};
+  loop.goal.damping_ratio = {0.038};
+  loop.goal.tool_gain = {1.03};
+  model.closed_loop = loop;
+  in.runs[0].row.summary.model = model;
+  in.inputs = {{"controller", "computed_torque <kp>"}, {"hold window / settling band", "2 s / 0.1 mm"}};
+  in.scenario_text = "name: flex\nhold: 2.0\n";
+  in.has_checks = true;
+  in.checks = {{"settling.time[scurve] <= 0.25", true, "settling.time of scurve = 0.1 (ok)"},
+               {"cycle_time: scurve < trapezoidal", false, "scurve 1.2 vs trapezoidal 1.1"}};
+  const std::string html = report_html(in);
+  EXPECT_NE(html.find("<tr><td>controller</td><td>computed_torque &lt;kp&gt;</td></tr>"), std::string::npos);
+  EXPECT_NE(html.find("<pre>name: flex\nhold: 2.0\n</pre>"), std::string::npos);
+  EXPECT_NE(html.find("<tr><td>elbow_spring</td><td>20000</td><td>10</td><td>0.0015</td></tr>"), std::string::npos)
+      << html;
+  EXPECT_NE(html.find("<tr><td>natural frequencies, motors locked, at the goal [Hz]</td><td>11.86</td></tr>"),
+            std::string::npos);
+  EXPECT_NE(html.find("<tr><td>10.26</td><td>10.27</td><td>0.038</td><td>1.03</td></tr>"), std::string::npos);
+  EXPECT_NE(html.find("<p>1 passed, 1 failed.</p>"), std::string::npos);
+  EXPECT_NE(html.find("<tr class=\"fail\"><td><code>cycle_time: scurve &lt; trapezoidal</code></td><td>FAIL</td>"),
+            std::string::npos);
+  // sections in the order a review reads them
+  EXPECT_LT(html.find("id=\"inputs\""), html.find("id=\"model\""));
+  EXPECT_LT(html.find("id=\"model\""), html.find("id=\"checks\""));
+  EXPECT_LT(html.find("id=\"checks\""), html.find("id=\"comparison-table\""));
+  // a scenario without checks says so; a rigid robot has no structural mode
+  ReportInput plain;
+  plain.runs.push_back({row("scurve", true, 0.1), "", {}});
+  plain.runs[0].row.summary.model = ModelSummary{};
+  const std::string p = report_html(plain);
+  EXPECT_NE(p.find("The scenario has no <code>checks:</code>"), std::string::npos);
+  EXPECT_NE(p.find("Rigid: no passive joint, so no structural mode"), std::string::npos);
+}
+
+// embed: every image and video inside the page as a data: URI of the file's own bytes; a
+// plot opens full size on click either way
+TEST(ReportTest, EmbeddedReportCarriesItsMediaAsDataUris) {
+  const std::string dir = temp_dir("embed");
+  fs::create_directories(dir + "/plots");
+  const std::string png = std::string("\x89PNG\r\n\x1a\n", 8) + "not really a picture";
+  std::ofstream(dir + "/plots/settling.png", std::ios::binary) << png;
+  std::ofstream(dir + "/side_by_side.mp4", std::ios::binary) << "mp4 bytes";
+  ReportInput in;
+  in.runs.push_back({row("scurve", true, 0.1), "", {}});
+  in.comparison_plots = {"plots/settling.png", "plots/gone.png"};
+  in.side_by_side = "side_by_side.mp4";
+  const std::string linked = report_html(in);
+  EXPECT_NE(linked.find("<a href=\"plots/settling.png\" target=\"_blank\"><img src=\"plots/settling.png\""),
+            std::string::npos);
+  in.embed = true;
+  in.base_dir = dir;
+  const std::string html = report_html(in);
+  EXPECT_NE(html.find("<img src=\"data:image/png;base64," + base64(png) + "\""), std::string::npos);
+  EXPECT_NE(html.find("src=\"data:video/mp4;base64," + base64("mp4 bytes") + "\""), std::string::npos);
+  // a file that is not there stays a link (the page's script marks it)
+  EXPECT_NE(html.find("<img src=\"plots/gone.png\""), std::string::npos);
+  EXPECT_EQ(html.find("src=\"plots/settling.png\""), std::string::npos);
+}
+
 TEST(ReportTest, APathComparisonWithToppHasTheTableAgainstTheBound) {
   ReportInput in;
   in.runs.push_back({row("bspline5", true, 0.0), "", {}});
@@ -181,8 +272,8 @@ TEST_F(RenderedComparison, ReportLinksOnlyFilesThatExist) {
     ++links;
     EXPECT_TRUE(fs::exists(fs::path(*dir_) / (*it)[1].str())) << (*it)[1];
   }
-  // 2 comparison plots + 7 per profile, the side-by-side video + one per profile
-  EXPECT_EQ(links, 2 + 2 * 7 + 1 + 2);
+  // 2 comparison plots + 8 per profile, the side-by-side video + one per profile
+  EXPECT_EQ(links, 2 + 2 * 8 + 1 + 2);
 }
 
 TEST_F(RenderedComparison, ReportRendersInHeadlessChromiumWithEveryImageLoaded) {
@@ -205,10 +296,16 @@ TEST_F(RenderedComparison, ReportRendersInHeadlessChromiumWithEveryImageLoaded) 
   const std::regex counts("data-images-loaded=\"(\\d+)\" data-images-total=\"(\\d+)\"");
   std::smatch m;
   ASSERT_TRUE(std::regex_search(dom.out, m, counts)) << "no image count in the DOM:\n" << dom.out.substr(0, 2000);
-  EXPECT_EQ(m[2].str(), "16");  // 2 comparison plots + 7 per profile
+  EXPECT_EQ(m[2].str(), "18");  // 2 comparison plots + 8 per profile
   EXPECT_EQ(m[1].str(), m[2].str()) << "some images did not load";
   EXPECT_EQ(dom.out.find("<p class=\"missing\">"), std::string::npos) << "a broken image was marked";
   EXPECT_NE(dom.out.find("<table id=\"comparison\">"), std::string::npos);
+  // at 1400 px the page needs no horizontal scrolling
+  const auto wide = run_command("timeout 120 " + browser + flags + "--window-size=1400,1000 --dump-dom " + url);
+  ASSERT_EQ(wide.status, 0) << wide.err;
+  std::smatch overflow;
+  ASSERT_TRUE(std::regex_search(wide.out, overflow, std::regex("data-horizontal-overflow=\"(-?\\d+)\"")));
+  EXPECT_LE(std::stoi(overflow[1].str()), 0) << "the page scrolls sideways at 1400 px";
 
   // and a screenshot of it that is not blank: many distinct colours
   const std::string shot = temp_dir("shot") + "/report.png";

@@ -21,12 +21,15 @@
 //                                   density of the hold window (Welch, vibration.hpp;
 //                                   each axis, log scale) with the closed-loop modes
 //                                   at the goal marked, when the summary has them
+//   tool_path.png                   path scenarios: the intended curve, the reference's and
+//                                   the simulated tool path, in the XY plane and in 3-D [mm]
 // Per comparison (write_comparison_plots), in `dir`:
 //   settling.png                    the tool deviation of each profile after its
 //                                   move ends, overlaid, linear and log
 //   tool_error.png                  the same over the whole run, on one clock
 #pragma once
 
+#include <array>
 #include <optional>
 #include <span>
 #include <string>
@@ -55,6 +58,8 @@ struct PlotInfo {
   /// on its axis) and the sign of its axis against the joint's, or -1: q.png then draws the
   /// link side, q + sign * deflection, beside the motor side.
   std::vector<std::pair<int, double>> series_spring;
+  /// A path scenario's intended curve [m] (world frame); with it, tool_path.png.
+  std::vector<std::array<double, 3>> curve;
 };
 
 /// Image sizes and density.
@@ -82,5 +87,12 @@ struct SettlingSeries {
 Result<std::vector<std::string>> write_comparison_plots(std::span<const SettlingSeries> series, double band,
                                                         const std::string& title, const std::string& dir,
                                                         const PlotOptions& options = {});
+
+/// Writes pareto.png into `dir` (created if needed) from a comparison's pareto.csv: the
+/// execution time against the jerk integral of each jerk weight W_J (log scale), each point
+/// labelled with its W_J; with --pareto-runs' columns also the path deviation measured.
+/// Returns its path. Errors: the file unreadable, without the columns, gnuplot failing.
+Result<std::string> write_pareto_plot(const std::string& pareto_csv, const std::string& title, const std::string& dir,
+                                      const PlotOptions& options = {});
 
 }  // namespace trajsim::sim

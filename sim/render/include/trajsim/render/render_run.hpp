@@ -24,6 +24,7 @@
 #include "trajsim/planners/result.hpp"
 #include "trajsim/records/comparison.hpp"
 #include "trajsim/render/renderer.hpp"
+#include "trajsim/render/report.hpp"
 #include "trajsim/scenario/scenario.hpp"
 
 namespace trajsim::sim {
@@ -70,6 +71,9 @@ struct RenderOptions {
   int tile_height = 360;
   /// render_comparison: also each profile's own video.mp4 and plots (render_run).
   bool run_videos = true;
+  /// render_comparison: report.html carries its images and videos as data: URIs (one file
+  /// to send; larger by the media's size and a third).
+  bool self_contained_report = false;
   /// No progress on the terminal. Progress (frames, fps, ETA) is shown on
   /// stderr only when it is a terminal.
   bool quiet = false;
@@ -122,8 +126,10 @@ struct ComparisonRenderOutputs {
 /// For a comparison written by compare_scenario into out_dir: each profile's
 /// render_run (when options.run_videos), <out_dir>/side_by_side.mp4 (the same
 /// move, the same camera, one clock: a profile that has finished holds its last
-/// recorded state), <out_dir>/plots/ and <out_dir>/report.html.
+/// recorded state), <out_dir>/plots/ (with pareto.png when out_dir has a pareto.csv) and
+/// <out_dir>/report.html, which shows `checks` (the scenario's, evaluated by the caller).
 Result<ComparisonRenderOutputs> render_comparison(const Scenario& s, const Comparison& c, const std::string& out_dir,
-                                                  const RenderOptions& options = {});
+                                                  const RenderOptions& options = {},
+                                                  const std::vector<ReportCheck>& checks = {});
 
 }  // namespace trajsim::sim
