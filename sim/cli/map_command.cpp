@@ -15,6 +15,7 @@
 #include "cli_util.hpp"
 #include "trajsim/planners/planner.hpp"
 #include "trajsim/render/advantage_map.hpp"
+#include "trajsim/render/report.hpp"
 #include "trajsim/campaign/residual.hpp"
 #include "trajsim/planners/shaper.hpp"
 
@@ -42,9 +43,17 @@ int write_outputs(const MapOptions& o, const std::string& stem, const std::strin
     std::fprintf(stderr, "trajsim map: %s\n", plots.error().message.c_str());
     return 1;
   }
+  // a page of the plots and the table, to look at or send
+  std::vector<std::string> relative;
+  for (const auto& p : *plots) relative.push_back(fs::path(p).lexically_relative(out).string());
+  const std::string title = o.title.empty() ? fs::path(o.dir).filename().string() : o.title;
+  if (auto e = sim::write_file_atomic((fs::path(out) / (stem + ".html")).string(),
+                                      sim::sweep_page_html(title, md, relative))) {
+    return fail("map", *e);
+  }
   std::fputs(md.c_str(), stdout);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("\nwrote %s/%s.{csv,md}, %s, %s (%.2f s)\n", out.c_str(), stem.c_str(), (*plots)[0].c_str(),
+  std::printf("\nwrote %s/%s.{csv,md,html}, %s, %s (%.2f s)\n", out.c_str(), stem.c_str(), (*plots)[0].c_str(),
               (*plots)[1].c_str(), wall);
   return 0;
 }

@@ -98,6 +98,34 @@ TEST(MapCommandTest, ResidualWithAShaperIsTheShapersSensitivityCurve) {
             "trajsim residual: --shaper = 'zvd': expected TYPE:FREQUENCY_HZ[:DAMPING_RATIO], e.g. zvd:9.8:0.04\n");
 }
 
+// one swept key: lines.{csv,md}, the two plots and lines.html showing them with the table
+TEST(MapCommandTest, AMapWritesAPageOfItsPlotsAndTable) {
+  if (run_command("command -v gnuplot >/dev/null").status != 0) GTEST_SKIP() << "gnuplot is not installed";
+  const std::string dir = ::testing::TempDir() + "trajsim_map_page_" + std::to_string(::getpid());
+  run_command("rm -rf '" + dir + "' && mkdir -p '" + dir + "'");
+  std::ofstream(dir + "/sweep.csv")
+      << "run,payload.mass,profile,ok,move_time [s],settling_time [s],cycle_time [s],error\n"
+         "r0000,1,trapezoidal,true,0.8,0.4,1.2,\nr0001,2,trapezoidal,true,0.8,0.3,1.1,\n"
+         "r0002,1,scurve,true,0.9,0.05,0.95,\nr0003,2,scurve,true,0.9,,,\n";
+  const auto r = run_command(trajsim("map '" + dir + "' --x payload.mass"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("/lines.{csv,md,html}"), std::string::npos) << r.out;
+  std::ifstream in(dir + "/lines.html");
+  std::stringstream page;
+  page << in.rdbuf();
+  const std::string html = page.str();
+  int images = 0;
+  for (std::size_t at = html.find("<img src=\""); at != std::string::npos; at = html.find("<img src=\"", at + 1)) {
+    const std::size_t from = at + 10, to = html.find('"', from);
+    std::ifstream png(dir + "/" + html.substr(from, to - from));
+    EXPECT_TRUE(png.good()) << html.substr(from, to - from);
+    ++images;
+  }
+  EXPECT_EQ(images, 2);
+  EXPECT_NE(html.find("<pre>"), std::string::npos);  // the table
+  run_command("rm -rf '" + dir + "'");
+}
+
 TEST(MapCommandTest, BadInputIsExitTwoWithOneLine) {
   auto r = run_command(trajsim("map /nonexistent-sweep-dir --x a --y b"));
   EXPECT_EQ(r.status, 2);

@@ -307,6 +307,18 @@ std::string report_html(const ReportInput& in) {
   return h;
 }
 
+std::string sweep_page_html(const std::string& title, const std::string& markdown,
+                            const std::vector<std::string>& plots, bool embed, const std::string& base_dir) {
+  const Links link{embed, base_dir};
+  std::string h = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + xml_escape(title) +
+                  " &middot; trajsim sweep</title>\n<style>" + std::string(kStyle) + "</style>\n<script>" + kScript +
+                  "</script>\n</head>\n<body>\n<h1>" + xml_escape(title) + "</h1>\n";
+  h += "<div class=\"grid\">\n";
+  for (const auto& p : plots) h += figure(link, p, caption_of(p));
+  h += "</div>\n<h2>The table</h2>\n<pre>" + xml_escape(markdown) + "</pre>\n</body>\n</html>\n";
+  return h;
+}
+
 std::string base64(std::string_view bytes) {
   static const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::string out;

@@ -66,6 +66,13 @@ struct ReportInput {
 /// as its link (and the page's script marks it missing).
 std::string report_html(const ReportInput& input);
 
+/// A sweep's page (`trajsim map`: map.html or lines.html beside its plots): the title, the
+/// table as its Markdown text, each plot (relative to the page, full size on click), with
+/// each embedded as a data: URI when `embed` (read from `base_dir`).
+std::string sweep_page_html(const std::string& title, const std::string& markdown,
+                            const std::vector<std::string>& plots, bool embed = false,
+                            const std::string& base_dir = "");
+
 /// RFC 4648 base64 of `bytes` (with padding).
 std::string base64(std::string_view bytes);
 
