@@ -2,11 +2,12 @@
 # scenarios/omega_ur5_strainwave.yaml: what the time-optimal bound does to an arm that rings.
 # `trajsim compare scenarios/omega_ur5_strainwave_topp.yaml --profiles topp,bspline5`. Measured:
 #   profile   move [s]  settling [s]  cycle [s]  ring p-p [mm]  saturated [s]  path max dev [mm]
-#   topp      0.5932    0.993         1.586      29.5           0.414          19.76
+#   topp      0.5932    0.993         1.586      16.5           0.414          19.76
 #   bspline5  3.4675    0             3.4675     0.0024         0              1.546
 # The plan is the rigid arm's (RobotPathDynamics holds the gear springs rigid); the stiff motor
 # loop pushes the springs to the torque limits (saturated 0.41 s of the move), the tool leaves the
-# path by 19.8 mm and rings 29.5 mm at the 12.7 Hz mode for 0.99 s. Still a cycle 2.2x shorter than
+# path by 19.8 mm and rings 16.5 mm peak to peak after its 61 ms approach (the swing from the lag
+# at T: 29.5 mm) at the 12.7 Hz mode for 0.99 s. Still a cycle 2.2x shorter than
 # bspline5's, for a drawing no one would accept: on this arm the bound is not reachable.
 name: omega_ur5_strainwave_topp
 robot: ../models/ur5/ur5_flex.urdf  # the strain-wave UR5 (as regression/compliant/ur5_strainwave_p2p.yaml)
