@@ -37,9 +37,6 @@ using Clock = std::chrono::steady_clock;
 // one over it (where they coincide only orange shows; where the tool strays, green does)
 constexpr Rgba kReferenceRgba = {0.1f, 0.7f, 0.25f, 1.0f};
 constexpr Rgba kMeasuredRgba = {0.9f, 0.3f, 0.0f, 1.0f};
-// the metrics' time tolerance: a sample within dt / 1000 of T belongs to the move (metrics.hpp);
-// 1 us is below every control period trajsim accepts
-constexpr double kMoveTolerance = 1e-6;
 // poses sampled per run when fitting the automatic camera
 constexpr std::size_t kFitPoses = 200;
 // plot files of a run, in report order (plots.hpp)
@@ -183,7 +180,7 @@ class RecordedRun {
     }
     if (r.summary_) r.move_duration_ = r.summary_->duration;
     r.build_paths(s);
-    if (auto e = r.build_figures(s)) return *e;
+    r.build_figures(s);
     return r;
   }
 
@@ -260,8 +257,9 @@ class RecordedRun {
     return "settling, t - T = " + format_value("%.3f s", since);
   }
 
-  // whether sample i lies in the move [0, T] (the metrics' rule, metrics.hpp)
-  bool in_move(std::size_t i) const { return run_.time[i] <= move_duration_ + kMoveTolerance; }
+  // whether sample i lies in the move [0, T]: the metrics' rule (metrics.hpp), within a
+  // tolerance of a thousandth of the sample period
+  bool in_move(std::size_t i) const { return run_.time[i] <= move_duration_ + tolerance_; }
   // |tool - tool_ref| at sample i and its maximum over the move samples up to i [m]: the
   // summary's tracking.tool_max at the end of the move
   double tool_error(std::size_t i) const { return (tool(i) - tool_ref(i)).norm(); }
@@ -294,8 +292,9 @@ class RecordedRun {
   }
 
   // the figures the overlay shows: the running maxima over the move, the settling target
-  std::optional<Error> build_figures(const Scenario& s) {
+  void build_figures(const Scenario& s) {
     band_ = summary_ && summary_->settling.band > 0 ? summary_->settling.band : s.band;
+    if (run_.rows() >= 2) tolerance_ = 1e-3 * (run_.time[1] - run_.time[0]);
     if (s.cartesian) curve_ = s.cartesian->glyph.curve;
     const std::size_t n = run_.rows();
     tool_error_max_.assign(n, 0.0);
@@ -317,7 +316,6 @@ class RecordedRun {
     } else {
       target_ = rest.tool();
     }
-    return std::nullopt;
   }
 
   // tool paths thinned by Douglas-Peucker: the polyline stays within 0.1% of the
@@ -350,7 +348,7 @@ class RecordedRun {
   std::vector<Eigen::Vector3d> curve_;  // the intended curve at full resolution (path scenarios)
   std::vector<double> tool_error_max_, path_deviation_max_;
   Eigen::Vector3d target_ = Eigen::Vector3d::Zero();
-  double band_ = 0;
+  double band_ = 0, tolerance_ = 0;
 };
 
 // a geom's bounding box in its own frame, as half-extents about its origin (a mesh's from its
@@ -559,8 +557,8 @@ std::vector<std::pair<int, double>> series_springs(const Robot& plant) {
   return out;
 }
 
-// the results of every run, as summary.json has them: settled when, the cycle, the figures
-// of the hold window; the shortest cycle marked
+// the results of every run, as summary.json has them: when it settled and its cycle (move +
+// settling), the shortest cycle marked
 Decorations results_panel(const std::vector<RecordedRun>& runs) {
   Decorations d;
   std::optional<std::size_t> best;
