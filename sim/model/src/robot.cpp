@@ -86,9 +86,6 @@ class Vfs {
 
 namespace {
 
-// the compiled model of a file: URDF through the importer (its assets in a VFS), MJCF directly
-Result<mjModel*> compile_file(const std::string& path);
-
 // MJCF text and its in-memory assets, compiled through MuJoCo's virtual file system
 Result<mjModel*> compile_mjcf(const MjcfModel& mjcf, const std::string& source) {
   Vfs vfs;
@@ -103,6 +100,7 @@ Result<mjModel*> compile_mjcf(const MjcfModel& mjcf, const std::string& source) 
   return m;
 }
 
+// the compiled model of a file: URDF through the importer (its assets in a VFS), MJCF directly
 Result<mjModel*> compile_file(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) return Error{path + ": no such file"};
