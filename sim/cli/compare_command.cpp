@@ -163,10 +163,8 @@ int run_compare(const CompareOptions& o) {
   auto lock = sim::DirectoryLock::acquire(out);
   if (!lock) return fail("compare", lock.error());
   render->cancel = cancel;
-  std::vector<sim::ReportCheck> checks;
-  for (const auto& r : sim::evaluate_checks(*s, *c)) checks.push_back({r.name, r.passed, r.message});
   render->self_contained_report = o.self_contained;
-  auto pictures = sim::render_comparison(*s, *c, out, *render, checks);
+  auto pictures = sim::render_comparison(*s, *c, out, *render, sim::evaluate_checks(*s, *c));
   if (!pictures && sim::interrupted(cancel)) {
     return fail_or_interrupted("compare", pictures.error(), cancel,
                                "the comparison is complete; no picture was left half-made");

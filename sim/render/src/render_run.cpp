@@ -793,7 +793,7 @@ Result<RenderOutputs> render_run(const Scenario& s, const std::string& run_dir, 
 }
 
 Result<ComparisonRenderOutputs> render_comparison(const Scenario& s, const Comparison& c, const std::string& out_dir,
-                                                  const RenderOptions& o, const std::vector<ReportCheck>& checks) {
+                                                  const RenderOptions& o, const std::vector<CheckResult>& checks) {
   if (auto e = check_options(o, true)) return *e;
   if (c.rows.empty()) return Error{out_dir + ": the comparison has no runs"};
   ComparisonRenderOutputs out;

@@ -55,13 +55,6 @@ std::string comparison_csv(const Comparison& c);
 /// scenario's adds a second table (execution time, jerk, tracking, torque, path deviation).
 std::string comparison_markdown(const Comparison& c);
 
-/// The outcome of one `checks:` entry.
-struct CheckResult {
-  std::string name;  //!< e.g. "settling.time[scurve] <= 0.25"
-  bool passed = false;
-  std::string message;  //!< measured values and the rule, or why it could not be evaluated
-};
-
 /// Evaluates the scenario's checks on a comparison that ran every profile they name.
 std::vector<CheckResult> evaluate_checks(const Scenario& s, const Comparison& c);
 

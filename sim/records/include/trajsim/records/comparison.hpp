@@ -26,4 +26,12 @@ struct Comparison {
   std::vector<ComparisonRow> rows;  //!< in the order the profiles were given
 };
 
+/// The outcome of one `checks:` entry on a comparison (campaign's evaluate_checks; shown by
+/// `check`, its JUnit file and report.html).
+struct CheckResult {
+  std::string name;  //!< e.g. "settling.time[scurve] <= 0.25"
+  bool passed = false;
+  std::string message;  //!< measured values and the rule, or why it could not be evaluated
+};
+
 }  // namespace trajsim::sim

@@ -130,6 +130,6 @@ struct ComparisonRenderOutputs {
 /// <out_dir>/report.html, which shows `checks` (the scenario's, evaluated by the caller).
 Result<ComparisonRenderOutputs> render_comparison(const Scenario& s, const Comparison& c, const std::string& out_dir,
                                                   const RenderOptions& options = {},
-                                                  const std::vector<ReportCheck>& checks = {});
+                                                  const std::vector<CheckResult>& checks = {});
 
 }  // namespace trajsim::sim

@@ -31,13 +31,6 @@ struct ReportRun {
   std::vector<std::string> plots;  //!< its plots, relative to the report
 };
 
-/// One of the scenario's checks, evaluated on the comparison (campaign's CheckResult).
-struct ReportCheck {
-  std::string name;     //!< e.g. "settling.time[scurve] <= 0.25"
-  bool passed = false;  //!< whether it held
-  std::string message;  //!< the measured values and the rule
-};
-
 /// Everything report_html shows.
 struct ReportInput {
   std::string scenario;                       //!< scenario name
@@ -52,7 +45,7 @@ struct ReportInput {
   /// The inputs as label and value ("controller", "computed_torque, kp 40000 1/s², kd 400 1/s").
   std::vector<std::pair<std::string, std::string>> inputs;
   std::string scenario_text;        //!< the scenario's YAML as given
-  std::vector<ReportCheck> checks;  //!< the scenario's checks, evaluated
+  std::vector<CheckResult> checks;  //!< the scenario's checks, evaluated
   bool has_checks = false;          //!< the scenario has a checks: list (empty when none ran)
   std::string pareto_plot;          //!< relative; "" when none (path comparisons)
   /// Carry every image and video in the page as a data: URI instead of a link (one file);
