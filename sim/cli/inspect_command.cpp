@@ -39,9 +39,8 @@ int run_inspect(const InspectOptions& o) {
   for (const auto& j : robot->joints()) q0.push_back(robot->model()->qpos0[j.qpos_adr]);
   auto modes = sim::vibration_modes(*robot, q0, sim::Motors::locked);
   if (!modes) return fail("inspect", modes.error());
-  std::string f;
-  for (double x : modes->frequencies) f += (f.empty() ? "" : ", ") + sim::format_value("%.4g", x);
-  std::printf("  natural frequencies [Hz], motors locked, at qpos0: %s\n", f.c_str());
+  std::printf("  natural frequencies [Hz], motors locked, at qpos0: %s\n",
+              sim::format_list(modes->frequencies, "%.4g").c_str());
   return 0;
 }
 

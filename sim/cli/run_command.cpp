@@ -44,16 +44,6 @@ std::string verdict_text(const sim::Verdict& v, const sim::Summary& s) {
   return t;
 }
 
-std::string list_text(const std::vector<double>& v, double scale, const char* fmt) {
-  std::string s;
-  char buf[32];
-  for (double x : v) {
-    std::snprintf(buf, sizeof buf, fmt, x * scale);
-    s += (s.empty() ? "" : " ") + std::string(buf);
-  }
-  return s;
-}
-
 // one row per joint, named, each value in its joint's unit: tracking max error, peak torque / limit
 std::string joint_table(const sim::Summary& s) {
   const std::size_t n = s.tracking.joint_max.size();
@@ -133,8 +123,8 @@ int run_run(const RunOptions& o) {
   if (s.reference && !s.reference->samples_file.empty()) {
     std::printf("\n  reference: %d samples of %s, %s between; peak |qd| %s  |qdd| %s", s.reference->samples,
                 s.reference->samples_file.c_str(), s.reference->interpolation.c_str(),
-                list_text(s.reference->peak_velocity, 1, "%.3g").c_str(),
-                list_text(s.reference->peak_acceleration, 1, "%.3g").c_str());
+                sim::format_list(s.reference->peak_velocity, "%.3g", " ").c_str(),
+                sim::format_list(s.reference->peak_acceleration, "%.3g", " ").c_str());
   }
   if (s.verdict) std::printf("\n  verdict: %s", verdict_text(*s.verdict, s).c_str());
   std::printf("\n  wall time %.3f s of simulation", report->wall_s);

@@ -253,6 +253,13 @@ std::string html_cell(const ResultColumn& c, const Summary& s) {
   return markdown_cell(c, s);
 }
 
+std::string plain_heading(const ResultColumn& c) {
+  std::string out;
+  for (const char* h = c.heading; *h; ++h)
+    if (*h != '\\') out += *h;
+  return out;
+}
+
 std::string csv_name(const ResultColumn& c) {
   // appended piecewise: GCC 12 warns falsely (-Wstringop-overflow) on "x" + std::string
   std::string out = c.key;
@@ -275,8 +282,7 @@ std::string definitions_text(const std::vector<const char*>& keys, std::size_t w
   for (const ResultColumn* c : chosen) {
     out += csv_name(*c);
     out += "   (tables: ";
-    for (const char* h = c->heading; *h; ++h)  // the Markdown escapes of | dropped
-      if (*h != '\\') out += *h;
+    out += plain_heading(*c);
     out += ")\n";
     // the definition, wrapped at word boundaries
     std::string line = "   ";

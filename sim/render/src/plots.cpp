@@ -462,22 +462,25 @@ Result<std::vector<std::string>> write_run_plots(const RunData& run, const PlotI
     script += "set multiplot layout 1,2 title " +
               dq(info.title + "\ntool path: the intended curve, the reference's tool and the simulated tool") + "\n";
     script += "unset arrow\nset autoscale xy\nset xlabel 'x [mm]'\nset ylabel 'y [mm]'\nset size ratio -1\n";
-    const std::string curves =
-        " using 1:2%s with lines lw 4 lc rgb '#2ca02c' title 'intended curve', $toolpath using 1:2%s with lines lw 1.5 "
-        "dt 2 lc rgb '#1f77b4' title 'reference', '' using 4:5%s with lines lw 1 lc rgb " +
-        std::string("'") + kMeasuredColour + "' title 'simulated'\n";
-    auto with = [&](const char* third, const char* third_m) {
-      std::string c = curves;
-      c.replace(c.find("%s"), 2, third);
-      c.replace(c.find("%s"), 2, third);
-      c.replace(c.find("%s"), 2, third_m);
+    // the three curves: the intended one, the reference's tool (columns 1-3), the simulated (4-6)
+    // (appended piecewise: GCC 12 warns falsely on "x" + std::string)
+    const auto curves = [](const char* intended, const char* reference, const char* simulated) {
+      std::string c = " using ";
+      c += intended;
+      c += " with lines lw 4 lc rgb '#2ca02c' title 'intended curve', $toolpath using ";
+      c += reference;
+      c += " with lines lw 1.5 dt 2 lc rgb '#1f77b4' title 'reference', '' using ";
+      c += simulated;
+      c += " with lines lw 1 lc rgb '";
+      c += kMeasuredColour;
+      c += "' title 'simulated'\n";
       return c;
     };
-    script += "set title 'XY plane (top view)'\nplot $curve" + with("", "") + "set size noratio\n";
+    script += "set title 'XY plane (top view)'\nplot $curve" + curves("1:2", "1:2", "4:5") + "set size noratio\n";
     script +=
         "set title '3-D (equal scales)'\nset zlabel 'z [mm]'\nset view 60, 30\nset view equal xyz\n"
         "set ticslevel 0\n";
-    script += "splot $curve" + with(":3", ":6");
+    script += "splot $curve" + curves("1:2:3", "1:2:3", "4:5:6");
     script += "unset multiplot\nset output\n";
   }
 

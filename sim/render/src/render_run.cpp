@@ -23,6 +23,7 @@
 #include "trajsim/metrics/path_deviation.hpp"
 #include "trajsim/model/compliance.hpp"
 #include "trajsim/records/h5_recorder.hpp"
+#include "trajsim/records/results_table.hpp"
 #include "trajsim/render/plots.hpp"
 #include "trajsim/render/report.hpp"
 #include "trajsim/render/video.hpp"
@@ -268,7 +269,7 @@ class RecordedRun {
   // samples up to i [m] (summary.json path.max_deviation at the end of the move); unset else
   std::optional<double> path_deviation(std::size_t i) const {
     if (curve_.empty()) return std::nullopt;
-    return point_polyline_distance(tool(i), curve_);
+    return path_deviation_[i];
   }
   std::optional<double> path_deviation_max(std::size_t i) const {
     if (curve_.empty()) return std::nullopt;
@@ -298,12 +299,16 @@ class RecordedRun {
     if (s.cartesian) curve_ = s.cartesian->glyph.curve;
     const std::size_t n = run_.rows();
     tool_error_max_.assign(n, 0.0);
-    path_deviation_max_.assign(curve_.empty() ? 0 : n, 0.0);
+    // each sample's distance to the curve, once (O(curve) a sample), and its running maximum
+    path_deviation_.clear();
+    for (std::size_t i = 0; i < n && !curve_.empty(); ++i)
+      path_deviation_.push_back(point_polyline_distance(tool(i), curve_));
+    path_deviation_max_.assign(path_deviation_.size(), 0.0);
     double e = 0, p = 0;
     for (std::size_t i = 0; i < n; ++i) {
       if (in_move(i)) {
         e = std::max(e, tool_error(i));
-        if (!curve_.empty()) p = std::max(p, *path_deviation(i));
+        if (!curve_.empty()) p = std::max(p, path_deviation_[i]);
       }
       tool_error_max_[i] = e;
       if (!curve_.empty()) path_deviation_max_[i] = p;
@@ -346,7 +351,7 @@ class RecordedRun {
   std::vector<double> qpos_, q_;
   long rest_failures_ = 0;
   std::vector<Eigen::Vector3d> curve_;  // the intended curve at full resolution (path scenarios)
-  std::vector<double> tool_error_max_, path_deviation_max_;
+  std::vector<double> tool_error_max_, path_deviation_, path_deviation_max_;
   Eigen::Vector3d target_ = Eigen::Vector3d::Zero();
   double band_ = 0, tolerance_ = 0;
 };
@@ -562,11 +567,14 @@ std::vector<std::pair<int, double>> series_springs(const Robot& plant) {
 Decorations results_panel(const std::vector<RecordedRun>& runs) {
   Decorations d;
   std::optional<std::size_t> best;
+  std::optional<double> shortest;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const auto& s = runs[i].summary();
-    if (!s || !s->ok || !s->settling.time) continue;
-    const double cycle = s->duration + *s->settling.time;
-    if (!best || cycle < runs[*best].summary()->duration + *runs[*best].summary()->settling.time) best = i;
+    const auto cycle = s && s->ok ? cycle_time(*s) : std::nullopt;
+    if (cycle && (!shortest || *cycle < *shortest)) {
+      best = i;
+      shortest = cycle;
+    }
   }
   d.overlay_left = "at the end";
   d.overlay_right = "of each run (summary.json)";
@@ -579,7 +587,7 @@ Decorations results_panel(const std::vector<RecordedRun>& runs) {
       d.overlay_right += "\nFAILED";
     } else if (s->settling.time) {
       d.overlay_right += "\nsettled at T + " + format_value("%.3f s", *s->settling.time) + ", cycle " +
-                         format_value("%.3f s", s->duration + *s->settling.time) + (best == i ? "  (shortest)" : "");
+                         format_value("%.3f s", *cycle_time(*s)) + (best == i ? "  (shortest)" : "");
     } else {
       d.overlay_right += "\nnot settled, move " + format_value("%.3f s", s->duration);
     }
@@ -587,16 +595,6 @@ Decorations results_panel(const std::vector<RecordedRun>& runs) {
   d.footer_left = "intended tool path\nsimulated tool path";
   d.footer_right = "green\norange";
   return d;
-}
-
-// numbers as "a, b, c" (the units are the caller's)
-std::string list_of(const std::vector<double>& v) {
-  std::string out;
-  for (double x : v) {
-    if (!out.empty()) out += ", ";
-    out += format_value("%.6g", x);
-  }
-  return out;
 }
 
 // the scenario's inputs, resolved, for the report: what a reviewer checks first
@@ -624,21 +622,21 @@ std::vector<std::pair<std::string, std::string>> scenario_inputs(const Scenario&
                               format_value("%.6g", s.profile.weight_time) + " 1/s, W_J " +
                               format_value("%.6g", s.profile.weight_jerk)});
   } else {
-    in.push_back({"start", list_of(s.start)});
-    in.push_back({"goal", list_of(s.goal)});
+    in.push_back({"start", format_list(s.start, "%.6g")});
+    in.push_back({"goal", format_list(s.goal, "%.6g")});
   }
   std::string profile = s.profile.type;
-  if (!s.profile.vmax.empty()) profile += "; vmax " + list_of(s.profile.vmax);
-  if (!s.profile.amax.empty()) profile += "; amax " + list_of(s.profile.amax);
-  if (!s.profile.jmax.empty()) profile += "; jmax " + list_of(s.profile.jmax);
+  if (!s.profile.vmax.empty()) profile += "; vmax " + format_list(s.profile.vmax, "%.6g");
+  if (!s.profile.amax.empty()) profile += "; amax " + format_list(s.profile.amax, "%.6g");
+  if (!s.profile.jmax.empty()) profile += "; jmax " + format_list(s.profile.jmax, "%.6g");
   if (s.profile.duration) profile += "; duration " + format_value("%.6g s", *s.profile.duration);
   in.push_back({"profile (the scenario's; each row of the table is its own)", profile});
   in.push_back({"payload", format_value("%.4g kg", s.payload.mass) + " at the tool; the controller believes " +
                                format_value("%.4g kg", s.controller.payload_mass)});
   if (s.compliance.present) {
     std::string c;
-    if (!s.compliance.stiffness.empty()) c += "stiffness " + list_of(s.compliance.stiffness) + "; ";
-    if (!s.compliance.damping.empty()) c += "damping " + list_of(s.compliance.damping) + "; ";
+    if (!s.compliance.stiffness.empty()) c += "stiffness " + format_list(s.compliance.stiffness, "%.6g") + "; ";
+    if (!s.compliance.damping.empty()) c += "damping " + format_list(s.compliance.damping, "%.6g") + "; ";
     if (s.compliance.frequency_hz) c += format_value("mode %.4g Hz; ", *s.compliance.frequency_hz);
     if (s.compliance.damping_ratio) c += format_value("damping ratio %.4g; ", *s.compliance.damping_ratio);
     in.push_back({"compliance", c.empty() ? "the model's own springs" : c.substr(0, c.size() - 2)});

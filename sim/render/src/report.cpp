@@ -63,14 +63,9 @@ std::string video(const Links& link, const std::string& src, const std::string& 
          (link.embed ? "" : " &middot; <a href=\"" + target + "\">download</a>") + "</figcaption></figure>\n";
 }
 
-// a list of numbers as text
+// a list of numbers as text, a dash for none
 std::string numbers(const std::vector<double>& v, const char* format = "%.4g") {
-  std::string out;
-  for (double x : v) {
-    if (!out.empty()) out += ", ";
-    out += format_value(format, x);
-  }
-  return out.empty() ? "&ndash;" : out;
+  return v.empty() ? "&ndash;" : format_list(v, format);
 }
 
 // the model group of a summary: springs, natural frequencies, closed-loop modes
@@ -157,13 +152,8 @@ window.addEventListener('load', function () {
 });
 )";
 
-// a column's heading as HTML: the Markdown escapes of | dropped
-std::string heading(const char* key) {
-  std::string t;
-  for (const char* c = result_column(key).heading; *c; ++c)
-    if (*c != '\\') t += *c;
-  return xml_escape(t);
-}
+// a column's heading as HTML
+std::string heading(const char* key) { return xml_escape(plain_heading(result_column(key))); }
 
 // the columns' definitions, in the registry's words (trajsim metrics, docs/ARCHITECTURE.md)
 std::string definitions(const std::vector<const char*>& keys) {

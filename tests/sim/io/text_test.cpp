@@ -15,6 +15,12 @@ const std::string kReplacement = "\xef\xbf\xbd";  // U+FFFD
 
 TEST(TextTest, FormatValueIsOnePrintfConversion) { EXPECT_EQ(format_value("%.4f", 0.5), "0.5000"); }
 
+TEST(TextTest, FormatListJoinsEachValueThroughTheFormat) {
+  EXPECT_EQ(format_list({}, "%g"), "");
+  EXPECT_EQ(format_list({1, 2.5}, "%g"), "1, 2.5");
+  EXPECT_EQ(format_list({0.25, 1e-9, 3}, "%.3g", " "), "0.25 1e-09 3");
+}
+
 TEST(TextTest, OneLineEscapesControlBytesOnly) {
   EXPECT_EQ(one_line("a\nb\r\tc"), "a\\nb\\r\\tc");
   EXPECT_EQ(one_line(std::string("x\0y\x1b\x7f", 5)), "x\\x00y\\x1b\\x7f");

@@ -1,4 +1,4 @@
-// Text helpers shared by every table and message writer: a number through a printf format,
+// Text helpers shared by every table and message writer: a number (or a list of them) through a printf format,
 // the reductions the tables take of per-joint arrays, and text made safe for one message line
 // (one_line) or for JSON (valid_utf8).
 #pragma once
@@ -14,6 +14,17 @@ inline std::string format_value(const char* printf_format, double x) {
   char buf[64];
   std::snprintf(buf, sizeof buf, printf_format, x);
   return buf;
+}
+
+/// Each element through format_value, joined by `separator`: format_list({1, 2.5}, "%g") ==
+/// "1, 2.5"; "" for none.
+inline std::string format_list(const std::vector<double>& v, const char* printf_format, const char* separator = ", ") {
+  std::string out;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (i > 0) out += separator;
+    out += format_value(printf_format, v[i]);
+  }
+  return out;
 }
 
 /// `text` as one line: a line break, a tab or another control byte written as an escape

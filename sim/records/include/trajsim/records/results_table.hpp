@@ -89,6 +89,9 @@ std::string markdown_cell(const ResultColumn& c, const Summary& s);
 /// (or the column's own `missing` text when it is not the dash).
 std::string html_cell(const ResultColumn& c, const Summary& s);
 
+/// A column's heading as plain text: the Markdown escapes (`\|`) dropped, for the terminal and HTML.
+std::string plain_heading(const ResultColumn& c);
+
 /// A column's CSV header field: its key and its SI unit, `settling_time [s]` (a flag's, with no
 /// unit, the key alone).
 std::string csv_name(const ResultColumn& c);
