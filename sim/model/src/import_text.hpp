@@ -1,5 +1,6 @@
-// The URDF importer's text helpers (urdf_overlay.cpp, mesh_import.cpp, mjcf_writer.cpp):
-// numbers as MJCF attributes and quoted names for messages.
+// The model area's text helpers (the URDF importer's urdf_overlay.cpp, mesh_import.cpp and
+// mjcf_writer.cpp; robot.cpp and model_inspection.cpp): numbers as MJCF attributes and quoted
+// names for messages.
 #pragma once
 
 #include <string>

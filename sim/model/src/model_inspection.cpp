@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <map>
 
+#include "import_text.hpp"
 #include "trajsim/io/text.hpp"
 
 namespace trajsim::sim {
@@ -12,7 +13,7 @@ namespace {
 
 constexpr const char* kVelocityPrefix = "velocity_limit:";
 
-std::string quote(const std::string& s) { return "'" + s + "'"; }
+using detail::quote;
 const char* name_at(const mjModel* m, int adr) { return m->names + adr; }
 std::string num(double v) { return format_value("%.6g", v); }
 

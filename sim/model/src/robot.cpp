@@ -12,6 +12,7 @@
 
 #include <Eigen/Dense>
 
+#include "import_text.hpp"
 #include "trajsim/model/model_inspection.hpp"
 
 namespace trajsim::sim {
@@ -28,7 +29,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // the name the MJCF text takes inside the virtual file system
 constexpr const char* kVfsModelName = "trajsim_model.xml";
 
-std::string quote(const std::string& s) { return "'" + s + "'"; }
+using detail::quote;
 
 // MuJoCo's multi-line messages as one line
 std::string one_line(const char* text) {
