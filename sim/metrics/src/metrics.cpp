@@ -297,10 +297,7 @@ Metrics MetricsAccumulator::finish() const {
 
   // the peak: the largest distance from the target, the lag at T included
   for (const Eigen::Vector3d& d : hold_d_) st.peak_deviation = std::max(st.peak_deviation, d.norm());
-  if (h == 0) {
-    st.frequency = std::nullopt;
-    return m;
-  }
+  if (h == 0) return m;  // no hold sample: no transient, no frequency
 
   // the final deviation: the mean over the last quarter of the hold samples
   const std::size_t tail = std::max<std::size_t>(1, h / 4);
