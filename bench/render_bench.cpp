@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "trajsim/render/fxaa.hpp"
 #include "trajsim/render/renderer.hpp"
 #include "trajsim/model/robot.hpp"
 
@@ -98,7 +99,8 @@ void BM_BareMujocoLoop(benchmark::State& state) {
 }
 
 // args: width, height, samples, look (0: plain like the bare loop, 1: the default look:
-// floor, fog, shadows, background, overlay, two tool traces)
+// floor, fog, shadows, background, overlay, two tool traces; 2: that look with the Omega's
+// see-through robot), shadow map size (0: the default), fxaa (0 or 1)
 void BM_Renderer(benchmark::State& state) {
   RendererOptions o;
   o.width = static_cast<int>(state.range(0));
@@ -109,6 +111,7 @@ void BM_Renderer(benchmark::State& state) {
   o.shadows = full;
   if (state.range(3) == 2) o.robot_alpha = 0.35;
   if (state.range(4) > 0) o.shadow_size = static_cast<int>(state.range(4));
+  o.fxaa = state.range(5) != 0;
   auto r = Renderer::create(ur5().model(), o);
   if (!r) {
     state.SkipWithError(r.error().message.c_str());
@@ -135,19 +138,42 @@ void BM_Renderer(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
+// fxaa alone on a 1280x720 frame of the Omega's look without multisampling
+void BM_Fxaa(benchmark::State& state) {
+  RendererOptions o;
+  o.samples = 0;
+  o.robot_alpha = 0.35;
+  auto r = Renderer::create(ur5().model(), o);
+  if (!r) {
+    state.SkipWithError(r.error().message.c_str());
+    return;
+  }
+  const Image frame = (*r)->render(pose(), view());
+  Image out;
+  for (auto _ : state) {
+    fxaa(frame, out);
+    benchmark::DoNotOptimize(out.rgb.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_Fxaa)->Unit(benchmark::kMillisecond);
+
 // the default video size (1280x720, MSAA 4) and 640x480
 BENCHMARK(BM_BareMujocoLoop)->Args({1280, 720, 4})->Args({640, 480, 4})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Renderer)
-    ->Args({1280, 720, 4, 0, 0})
-    ->Args({1280, 720, 4, 1, 0})
-    ->Args({1280, 720, 0, 1, 0})
-    ->Args({640, 480, 4, 0, 0})
-    ->Args({640, 480, 4, 1, 0})
-    ->Args({1280, 720, 4, 2, 2048})
-    ->Args({1280, 720, 4, 2, 1024})
-    ->Args({1280, 720, 2, 2, 2048})
-    ->Args({1280, 720, 0, 2, 2048})
-    ->Args({1280, 720, 0, 2, 1024})
+    ->Args({1280, 720, 4, 0, 0, 0})
+    ->Args({1280, 720, 4, 1, 0, 0})
+    ->Args({1280, 720, 0, 1, 0, 0})
+    ->Args({640, 480, 4, 0, 0, 0})
+    ->Args({640, 480, 4, 1, 0, 0})
+    ->Args({1280, 720, 4, 2, 2048, 0})
+    ->Args({1280, 720, 4, 2, 1024, 0})
+    ->Args({1280, 720, 2, 2, 2048, 0})
+    ->Args({1280, 720, 0, 2, 2048, 0})
+    ->Args({1280, 720, 0, 2, 1024, 0})
+    ->Args({1280, 720, 0, 2, 2048, 1})
+    ->Args({1280, 720, 0, 2, 1024, 1})
+    ->Args({1280, 720, 0, 2, 512, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

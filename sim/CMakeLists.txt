@@ -106,7 +106,7 @@ if(TRAJSIM_BUILD_SIM)
   endif()
   # OSMesa is loaded at run time by the first renderer (render/src/osmesa_api.hpp): its headers
   # only at build time, so that no other command maps it (and LLVM) at start-up
-  trajsim_add_area(render SOURCES renderer.cpp osmesa_api.cpp video.cpp plots.cpp report.cpp render_run.cpp
+  trajsim_add_area(render SOURCES renderer.cpp osmesa_api.cpp frame_workers.cpp fxaa.cpp video.cpp plots.cpp report.cpp render_run.cpp
     advantage_map.cpp PUBLIC trajsim::records trajsim::model PRIVATE trajsim::io ZLIB::ZLIB ${CMAKE_DL_LIBS})
   target_include_directories(trajsim_render PRIVATE ${OSMESA_INCLUDE_DIRS})
 

@@ -177,7 +177,7 @@ int run_compare(const CompareOptions& o) {
   double seconds = 0;
   for (const auto& r : pictures->runs) {
     frames += r.frames;
-    seconds += r.render_s;
+    seconds += r.frames_s;
   }
   if (frames > 0) {
     std::printf("rendered %ld frames of %zu runs at %dx%d in %.1f s (%.1f frames/s, encoding included)\n", frames,

@@ -14,6 +14,11 @@ void add_render_flags(CLI::App& command, RenderFlags& f) {
                      "video size WxH in pixels, even (default: the scenario's render: block, else 1280x720)");
   f.fps_option = command.add_option("--fps", f.fps,
                                     "video frames per second of run time (default: the scenario's, else 30)");
+  command
+      .add_option("--render-workers", f.workers,
+                  "processes drawing the frames in parallel, each with its own OSMesa context (default 0: one "
+                  "per CPU; the frames are the same bits whatever the number)")
+      ->check(CLI::Range(0, 64));
   command.add_flag("--quiet,-q", f.quiet, "no progress lines (they are shown only on a terminal anyway)");
 }
 
@@ -21,6 +26,7 @@ Result<sim::RenderOptions> render_options(const RenderFlags& f, const sim::Scena
   sim::RenderOptions o = sim::render_options(s.render);
   o.frames = f.frames;
   o.quiet = f.quiet;
+  o.workers = f.workers;
   if (!f.size.empty()) {
     // digits only, each side at most 5 of them: no sign, no overflow (4294967360 does not wrap to 64)
     const auto x = f.size.find('x');
@@ -42,6 +48,11 @@ Result<sim::RenderOptions> render_options(const RenderFlags& f, const sim::Scena
     o.fps = f.fps;
   }
   return o;
+}
+
+std::string workers_phrase(int workers) {
+  if (workers == 0) return "drawn in this process";
+  return std::to_string(workers) + (workers == 1 ? " worker process" : " worker processes");
 }
 
 }  // namespace trajsim::cli

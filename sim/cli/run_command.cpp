@@ -144,8 +144,11 @@ int run_run(const RunOptions& o) {
     std::fprintf(stderr, "trajsim run: rendering failed: %s\n", pictures.error().message.c_str());
     return 1;
   }
-  std::printf("  rendered %ld frames at %dx%d in %.1f s (%.1f frames/s, encoding included)\n", pictures->frames,
-              render->width, render->height, pictures->render_s, pictures->frames / std::max(pictures->render_s, 1e-9));
+  if (pictures->frames > 0) {
+    std::printf("  rendered %ld frames at %dx%d in %.1f s (%.1f frames/s, encoding included; %s)\n", pictures->frames,
+                render->width, render->height, pictures->frames_s,
+                pictures->frames / std::max(pictures->frames_s, 1e-9), workers_phrase(pictures->workers).c_str());
+  }
   if (!pictures->video.empty()) std::printf("  wrote %s\n", pictures->video.c_str());
   if (!pictures->frames_dir.empty()) std::printf("  wrote %s/\n", pictures->frames_dir.c_str());
   if (!pictures->plots.empty()) {

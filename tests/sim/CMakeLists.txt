@@ -65,6 +65,10 @@ trajsim_sim_test(campaign pareto_test LIBS trajsim::campaign LABEL unit)
 
 trajsim_sim_test(render renderer_test LIBS trajsim::render LABEL render)
 trajsim_sim_test(render video_test LIBS trajsim::render LABEL render)
+trajsim_sim_test(render fxaa_test LIBS trajsim::render LABEL render)
+# frames from worker processes; its last test renders, through the internal OSMesa loader
+trajsim_sim_test(render frame_workers_test LIBS trajsim::render LABEL render)
+target_include_directories(frame_workers_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/render/src ${OSMESA_INCLUDE_DIRS})
 trajsim_sim_test(render render_run_test LIBS trajsim::render trajsim::campaign LABEL render)
 trajsim_sim_test(render plots_test LIBS trajsim::render LABEL render)
 trajsim_sim_test(render advantage_map_test LIBS trajsim::render LABEL unit)
@@ -83,7 +87,7 @@ add_dependencies(osmesa_api_test trajsim)
 # in the normal build, several times that instrumented); the runner and controller tests and
 # the CLI tests (run, compare, check, sweep end to end) still drive that code under ASan
 if(TRAJSIM_SANITIZE)
-  set_target_properties(renderer_test video_test render_run_test plots_test report_test osmesa_api_test
+  set_target_properties(renderer_test video_test fxaa_test frame_workers_test render_run_test plots_test report_test osmesa_api_test
                         PROPERTIES EXCLUDE_FROM_ALL ON)
   set_target_properties(modal_test oscillator_test compliance_test run_scenario_test compare_test parallel_sweep_test
                         tune_test PROPERTIES EXCLUDE_FROM_ALL ON)

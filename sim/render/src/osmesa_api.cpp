@@ -2,6 +2,7 @@
 
 #include <dlfcn.h>
 
+#include <atomic>
 #include <mutex>
 
 namespace trajsim::sim::gl {
@@ -57,9 +58,14 @@ Loaded load() {
   return l;
 }
 
+std::atomic<bool> g_requested{false};
+
 }  // namespace
 
+bool requested() { return g_requested.load(); }
+
 const Api* api(std::string& error) {
+  g_requested.store(true);
   static std::once_flag once;
   static Loaded loaded;
   std::call_once(once, [] { loaded = load(); });

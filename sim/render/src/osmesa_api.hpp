@@ -40,4 +40,8 @@ struct Api {
 /// (loaded once per process; thread-safe).
 const Api* api(std::string& error);
 
+/// Whether api() has been called in this process: from then on OSMesa's rasterizer threads
+/// may exist, and a forked child could not render (threads do not survive fork).
+bool requested();
+
 }  // namespace trajsim::sim::gl

@@ -24,6 +24,7 @@
 #include "trajsim/model/compliance.hpp"
 #include "trajsim/records/h5_recorder.hpp"
 #include "trajsim/records/results_table.hpp"
+#include "trajsim/render/frame_workers.hpp"
 #include "trajsim/render/plots.hpp"
 #include "trajsim/render/report.hpp"
 #include "trajsim/render/video.hpp"
@@ -110,6 +111,16 @@ class Progress {
   bool enabled_;
   Clock::time_point start_, last_{};
 };
+
+// how the frames were drawn, for the progress line
+std::string workers_text(const FrameStats& stats) {
+  if (stats.workers == 0) return ", in this process";
+  std::string text = ", " + std::to_string(stats.workers) + (stats.workers == 1 ? " worker" : " workers");
+  if (stats.threads && *stats.threads > 0) {
+    text += " x " + std::to_string(*stats.threads) + " rasterizer thread" + (*stats.threads == 1 ? "" : "s");
+  }
+  return text;
+}
 
 // the width of the simulated path's line [px]: 4 px at 720 rows, at least 2
 double trace_width(int height) { return std::max(2.0, 4.0 * height / 720); }
@@ -443,7 +454,9 @@ RendererOptions renderer_options(const RenderOptions& o, int width, int height) 
   r.width = width;
   r.height = height;
   r.samples = o.samples;
+  r.fxaa = o.fxaa;
   r.shadows = o.shadows;
+  r.shadow_size = o.shadow_size;
   r.robot_alpha = o.robot_alpha;
   return r;
 }
@@ -737,9 +750,24 @@ Result<RenderOutputs> render_run(const Scenario& s, const std::string& run_dir, 
   RenderOutputs out;
 
   if (o.video || o.frames) {
-    auto renderer = Renderer::create(plant->model(), renderer_options(o, o.width, o.height));
-    if (!renderer) return renderer.error();
     const View view = fit_view(*plant, runs, o.camera, static_cast<double>(o.width) / o.height);
+    const double t0 = run.start_time();
+    FrameJob job;
+    job.frames = frame_count(t0, run.end_time(), o.fps);
+    job.width = o.width;
+    job.height = o.height;
+    job.workers = o.workers;
+    // in each worker: its renderer, then frame k at t0 + k / fps
+    job.setup = [&, view, t0]() -> Result<FrameFunction> {
+      auto made = Renderer::create(plant->model(), renderer_options(o, o.width, o.height));
+      if (!made) return made.error();
+      std::shared_ptr<Renderer> renderer = std::move(made).value();
+      auto traces = std::make_shared<std::vector<Trace>>();
+      return FrameFunction([&, renderer, traces, view, t0](long k) -> const Image& {
+        return draw(*renderer, run, t0 + k / o.fps, view, o, s.name, true, *traces);
+      });
+    };
+    // here: the video (ffmpeg encodes while the workers draw) and the PNG frames
     std::unique_ptr<VideoWriter> video;
     if (o.video) {
       VideoOptions vo;
@@ -754,21 +782,22 @@ Result<RenderOutputs> render_run(const Scenario& s, const std::string& run_dir, 
     if (o.frames) {
       if (auto e = frames.create()) return *e;
     }
-    const double t0 = run.start_time();
-    const long n = frame_count(t0, run.end_time(), o.fps);
-    Progress progress("render " + run.label(), n, o.quiet);
-    std::vector<Trace> traces;
-    for (long k = 0; k < n; ++k) {
-      if (interrupted(o.cancel)) return Error{kInterrupted};
-      const Image& im = draw(**renderer, run, t0 + k / o.fps, view, o, s.name, true, traces);
-      if (video) {
-        if (auto e = video->add(im)) return *e;
-      }
-      if (o.frames) {
-        if (auto e = frames.write(k, encode_png(im, 3))) return *e;
-      }
-      progress.update(k + 1);
-    }
+    Progress progress("render " + run.label(), job.frames, o.quiet);
+    const auto frames_start = Clock::now();
+    auto stats = render_frames(
+        job,
+        [&](long k, const Image& im) -> std::optional<Error> {
+          if (video) {
+            if (auto e = video->add(im)) return e;
+          }
+          if (o.frames) {
+            if (auto e = frames.write(k, encode_png(im, 3))) return e;
+          }
+          progress.update(k + 1);
+          return std::nullopt;
+        },
+        o.cancel);
+    if (!stats) return stats.error();
     if (video) {
       if (auto e = video->finish()) return *e;
       out.video = video->final_path();
@@ -777,8 +806,10 @@ Result<RenderOutputs> render_run(const Scenario& s, const std::string& run_dir, 
       if (auto e = frames.commit()) return *e;
       out.frames_dir = frames.final_path();
     }
-    out.frames = n;
-    progress.finish(out.video.empty() ? "" : ", wrote " + out.video);
+    out.frames = job.frames;
+    out.workers = stats->workers;
+    out.frames_s = std::chrono::duration<double>(Clock::now() - frames_start).count();
+    progress.finish(workers_text(*stats) + (out.video.empty() ? "" : ", wrote " + out.video));
   }
   if (o.plots) {
     if (interrupted(o.cancel)) return Error{kInterrupted};
@@ -821,40 +852,55 @@ Result<ComparisonRenderOutputs> render_comparison(const Scenario& s, const Compa
     const auto [cols, rows] = tile_grid(count);
     const bool panel = cols * rows > count;
     const Decorations results = results_panel(runs);
-    auto renderer = Renderer::create(plant->model(), renderer_options(o, o.tile_width, o.tile_height));
-    if (!renderer) return renderer.error();
     const View view = fit_view(*plant, runs, o.camera, static_cast<double>(o.tile_width) / o.tile_height);
-    VideoOptions vo;
-    vo.fps = o.fps;
-    vo.crf = o.crf;
-    vo.preset = o.preset;
-    const std::string path = (fs::path(out_dir) / "side_by_side.mp4").string();
-    auto video = VideoWriter::create(path, cols * o.tile_width, rows * o.tile_height, vo);
-    if (!video) return video.error();
     double t0 = runs.front().start_time(), t1 = runs.front().end_time();
     for (const auto& r : runs) {
       t0 = std::min(t0, r.start_time());
       t1 = std::max(t1, r.end_time());
     }
-    const long n = frame_count(t0, t1, o.fps);
-    Progress progress("render side by side", n, o.quiet);
-    Image canvas(cols * o.tile_width, rows * o.tile_height, 40, 44, 52);
-    std::vector<Trace> traces;
-    for (long k = 0; k < n; ++k) {
-      if (interrupted(o.cancel)) return Error{kInterrupted};
-      for (int i = 0; i < count; ++i) {
-        const Image& tile = draw(**renderer, runs[i], t0 + k / o.fps, view, o, s.name, false, traces);
-        canvas.paste(tile, (i % cols) * o.tile_width, (i / cols) * o.tile_height);
+    FrameJob job;
+    job.frames = frame_count(t0, t1, o.fps);
+    job.width = cols * o.tile_width;
+    job.height = rows * o.tile_height;
+    job.workers = o.workers;
+    // in each worker: a tile renderer and the canvas, the results panel drawn once
+    job.setup = [&, view, t0, cols = cols, rows = rows, panel]() -> Result<FrameFunction> {
+      auto made = Renderer::create(plant->model(), renderer_options(o, o.tile_width, o.tile_height));
+      if (!made) return made.error();
+      std::shared_ptr<Renderer> renderer = std::move(made).value();
+      auto canvas = std::make_shared<Image>(cols * o.tile_width, rows * o.tile_height, 40, 44, 52);
+      if (panel) {
+        canvas->paste(renderer->render_panel(results), (count % cols) * o.tile_width, (count / cols) * o.tile_height);
       }
-      if (panel && k == 0) {  // the same picture in every frame
-        canvas.paste((*renderer)->render_panel(results), (count % cols) * o.tile_width, (count / cols) * o.tile_height);
-      }
-      if (auto e = (*video)->add(canvas)) return *e;
-      progress.update(k + 1);
-    }
+      auto traces = std::make_shared<std::vector<Trace>>();
+      return FrameFunction([&, renderer, canvas, traces, view, t0, cols](long k) -> const Image& {
+        for (int i = 0; i < count; ++i) {
+          const Image& tile = draw(*renderer, runs[i], t0 + k / o.fps, view, o, s.name, false, *traces);
+          canvas->paste(tile, (i % cols) * o.tile_width, (i / cols) * o.tile_height);
+        }
+        return *canvas;
+      });
+    };
+    VideoOptions vo;
+    vo.fps = o.fps;
+    vo.crf = o.crf;
+    vo.preset = o.preset;
+    const std::string path = (fs::path(out_dir) / "side_by_side.mp4").string();
+    auto video = VideoWriter::create(path, job.width, job.height, vo);
+    if (!video) return video.error();
+    Progress progress("render side by side", job.frames, o.quiet);
+    auto stats = render_frames(
+        job,
+        [&](long k, const Image& im) -> std::optional<Error> {
+          if (auto e = (*video)->add(im)) return e;
+          progress.update(k + 1);
+          return std::nullopt;
+        },
+        o.cancel);
+    if (!stats) return stats.error();
     if (auto e = (*video)->finish()) return *e;
     out.side_by_side = path;
-    progress.finish(", wrote " + path);
+    progress.finish(workers_text(*stats) + ", wrote " + path);
   }
 
   // settling, overlaid

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "osmesa_api.hpp"
+#include "trajsim/render/fxaa.hpp"
 #include "trajsim/model/robot.hpp"
 
 namespace trajsim::sim {
@@ -38,6 +39,8 @@ struct Renderer::State {
   mjrContext context;
   bool scene_made = false, context_made = false;
   std::vector<std::uint8_t> bottom_up;  // mjr_readPixels' rows, bottom first
+  std::vector<std::uint8_t> overlaid;   // options.fxaa: the scene with the overlays, read back
+  double overlay_alpha = 1;             // options.fxaa: the opacity of mjr_overlay's box
   Image image;
   mjvGLCamera last_camera{};
 
@@ -60,7 +63,9 @@ struct Renderer::State {
   void add_light(const View& view);
   void add_traces(std::span<const Trace> traces);
   void draw_background() const;
-  void draw_text_and_read(const Decorations& deco);
+  void draw_overlays(const Decorations& deco);
+  double measure_overlay_alpha();
+  void draw_text_and_read(const Decorations& deco, bool scene);
 };
 
 Renderer::Renderer(std::unique_ptr<State> state) : state_(std::move(state)) {}
@@ -136,6 +141,9 @@ Result<std::unique_ptr<Renderer>> Renderer::create(const mjModel* model, const R
                  std::to_string(options.width) + "x" + std::to_string(options.height)};
   }
   s->bottom_up.resize(3 * static_cast<std::size_t>(options.width) * options.height);
+  if (options.fxaa) {
+    s->overlay_alpha = s->measure_overlay_alpha();
+  }
   s->image = Image(options.width, options.height);
   return std::unique_ptr<Renderer>(new Renderer(std::move(s)));
 }
@@ -282,7 +290,7 @@ const Image& Renderer::render(std::span<const double> qpos, const View& view, co
   mjr_setBuffer(mjFB_OFFSCREEN, &s.context);
   mjr_render(viewport, &s.scene, &s.context);
   s.draw_background();
-  s.draw_text_and_read(deco);
+  s.draw_text_and_read(deco, true);
   return s.image;
 }
 
@@ -292,12 +300,11 @@ const Image& Renderer::render_panel(const Decorations& deco) {
   mjr_setBuffer(mjFB_OFFSCREEN, &s.context);
   const Rgba& c = s.options.background_bottom;
   mjr_rectangle({0, 0, s.options.width, s.options.height}, c[0], c[1], c[2], 1);
-  s.draw_text_and_read(deco);
+  s.draw_text_and_read(deco, false);
   return s.image;
 }
 
-// the overlays, then the pixels read back into the image (rows top-down)
-void Renderer::State::draw_text_and_read(const Decorations& deco) {
+void Renderer::State::draw_overlays(const Decorations& deco) {
   const mjrRect viewport = {0, 0, options.width, options.height};
   if (!deco.overlay_left.empty() || !deco.overlay_right.empty()) {
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, deco.overlay_left.c_str(), deco.overlay_right.c_str(),
@@ -307,11 +314,73 @@ void Renderer::State::draw_text_and_read(const Decorations& deco) {
     mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, viewport, deco.footer_left.c_str(), deco.footer_right.c_str(),
                 &context);
   }
-  mjr_readPixels(bottom_up.data(), nullptr, viewport, &context);
-  // OpenGL rows run bottom-up; Image rows top-down
+}
+
+// the opacity of mjr_overlay's box behind the text: the box drawn over black (K) and over
+// white (W) is a c and (1 - a) 255 + a c, so W - K = (1 - a) 255 at every box pixel that no
+// glyph covers: the most common W - K among the pixels the overlay changed
+double Renderer::State::measure_overlay_alpha() {
+  const mjrRect viewport = {0, 0, options.width, options.height};
+  Decorations probe;
+  probe.overlay_left = "box";
+  probe.overlay_right = "opacity";
+  std::vector<std::uint8_t> black(bottom_up.size()), white(bottom_up.size());
+  mjr_rectangle(viewport, 0, 0, 0, 1);
+  draw_overlays(probe);
+  mjr_readPixels(black.data(), nullptr, viewport, &context);
+  mjr_rectangle(viewport, 1, 1, 1, 1);
+  draw_overlays(probe);
+  mjr_readPixels(white.data(), nullptr, viewport, &context);
+  std::array<long, 256> count{};
+  for (std::size_t i = 0; i < black.size(); ++i) {
+    if (black[i] != 0 || white[i] != 255) ++count[std::max(0, white[i] - black[i])];
+  }
+  const long* most = std::max_element(count.begin(), count.end());
+  return *most == 0 ? 1.0 : 1.0 - static_cast<double>(most - count.begin()) / 255.0;
+}
+
+// The overlays, then the pixels read back into the image (rows top-down). With options.fxaa
+// a scene is anti-aliased without its text, which stays as sharp as the font draws it: the
+// scene is read back (A) and smoothed into the image (S), the overlays drawn over it and read
+// back (B); where the overlay changed nothing, S; where it did, B + (1 - a) (S - A), which is
+// the overlay over S for the box's opacity a (exact on the box, and on a glyph wherever the
+// scene under it is no edge, S = A). Drawing S back under the text instead (mjr_drawPixels)
+// cost 7 ms a frame.
+void Renderer::State::draw_text_and_read(const Decorations& deco, bool scene) {
+  const mjrRect viewport = {0, 0, options.width, options.height};
+  const bool text = !deco.overlay_left.empty() || !deco.overlay_right.empty() || !deco.footer_left.empty() ||
+                    !deco.footer_right.empty();
   const std::size_t stride = 3 * static_cast<std::size_t>(options.width);
+  if (!(scene && options.fxaa)) {
+    draw_overlays(deco);
+    mjr_readPixels(bottom_up.data(), nullptr, viewport, &context);
+    // OpenGL rows run bottom-up; Image rows top-down
+    for (int y = 0; y < options.height; ++y) {
+      std::copy_n(bottom_up.data() + (options.height - 1 - y) * stride, stride, image.pixel(0, y));
+    }
+    return;
+  }
+  mjr_readPixels(bottom_up.data(), nullptr, viewport, &context);
+  fxaa(bottom_up.data(), image.rgb.data(), options.width, options.height, options.fxaa_options, true);
+  if (!text) return;
+  draw_overlays(deco);
+  overlaid.resize(bottom_up.size());
+  mjr_readPixels(overlaid.data(), nullptr, viewport, &context);
+  // 1 - a in 1/256ths; (S - A) (1 - a) rounded half away from zero
+  const int keep = static_cast<int>(std::lround(256 * (1 - overlay_alpha)));
   for (int y = 0; y < options.height; ++y) {
-    std::copy_n(bottom_up.data() + (options.height - 1 - y) * stride, stride, image.pixel(0, y));
+    const std::uint8_t* a = bottom_up.data() + y * stride;
+    const std::uint8_t* b = overlaid.data() + y * stride;
+    if (std::equal(a, a + stride, b)) continue;  // no overlay in this row
+    std::uint8_t* out = image.pixel(0, options.height - 1 - y);
+    for (std::size_t i = 0; i < stride; i += 3) {
+      if (a[i] == b[i] && a[i + 1] == b[i + 1] && a[i + 2] == b[i + 2]) continue;
+      for (std::size_t c = i; c < i + 3; ++c) {
+        const int d = keep * (out[c] - a[c]);
+        const int v = b[c] + (d >= 0 ? (d + 128) >> 8 : -((128 - d) >> 8));
+        out[c] = static_cast<std::uint8_t>(std::clamp(v, 0, 255));
+      }
+    }
   }
 }
 

@@ -49,11 +49,19 @@ struct CameraSpec {
 
 /// What render_run and render_comparison make, and how.
 struct RenderOptions {
-  int width = 1280;        //!< video width [px], even
-  int height = 720;        //!< video height [px], even
-  double fps = 30;         //!< frames per second of run time [1/s]
-  int samples = 4;         //!< anti-aliasing multisamples (0: none, several times faster)
-  bool shadows = true;     //!< shadows from the light above (off: ~2x faster)
+  int width = 1280;  //!< video width [px], even
+  int height = 720;  //!< video height [px], even
+  double fps = 30;   //!< frames per second of run time [1/s]
+  /// Multisamples (0: none). llvmpipe's 4x multisampling doubles a frame's cost; fxaa draws
+  /// edges as smooth for a few milliseconds (fxaa_test.cpp compares the two).
+  int samples = 0;
+  bool fxaa = true;     //!< anti-alias each frame after drawing it (fxaa.hpp), before the text
+  bool shadows = true;  //!< shadows from the light above (off: ~2x faster)
+  /// The shadow map's size [px]. 1024 costs 12 % less a frame, but its shadows' edges show
+  /// steps at 1280x720 (bench/README.md "Rendering"): the videos keep 2048.
+  int shadow_size = 2048;
+  /// Processes that draw the frames in parallel (frame_workers.hpp); 0: one per CPU.
+  int workers = 0;
   double robot_alpha = 1;  //!< opacity of the robot (RendererOptions::robot_alpha)
   CameraSpec camera;
   bool video = true;    //!< write video.mp4
@@ -92,7 +100,9 @@ struct RenderOutputs {
   std::string frames_dir;          //!< path of frames/; "" when not written
   std::vector<std::string> plots;  //!< paths of the plots
   long frames = 0;                 //!< frames rendered
-  double render_s = 0;             //!< wall-clock time spent rendering and encoding [s]
+  int workers = 0;                 //!< worker processes that drew them (0: this process)
+  double render_s = 0;             //!< wall-clock time of render_run, plots included [s]
+  double frames_s = 0;             //!< wall-clock time of the frames: drawn, encoded, the video closed [s]
 };
 
 /// Reads <run_dir>/run.h5 (and summary.json, for the move duration and the

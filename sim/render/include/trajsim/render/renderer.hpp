@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "trajsim/planners/result.hpp"
+#include "trajsim/render/fxaa.hpp"
 #include "trajsim/render/video.hpp"
 
 namespace trajsim::sim {
@@ -100,6 +101,10 @@ struct RendererOptions {
   int width = 1280;  //!< image width [px]
   int height = 720;  //!< image height [px]
   int samples = 4;   //!< multisamples of the offscreen buffer (anti-aliasing); 0 for none
+  /// Anti-alias the scene after drawing it (fxaa.hpp), before the text overlays; meant with
+  /// samples = 0, where it costs a few milliseconds instead of multisampling's doubling.
+  bool fxaa = false;
+  FxaaOptions fxaa_options;
   /// Opacity of the model's own geoms in (0, 1]: below 1 the robot is see-through,
   /// so a trace it would hide stays visible (drawn with depth sorting, slower).
   double robot_alpha = 1;

@@ -1,0 +1,303 @@
+// Rendering throughput of the Omega video's look: a bare MuJoCo loop of the same look, the
+// Renderer in one process, and render_frames with 1, 2, 3 worker processes, measured side by
+// side in one run (rounds interleaved, medians). Not a Google Benchmark: every measurement
+// runs in a forked child, so that this process never loads OSMesa (render_frames cannot fork
+// a process whose llvmpipe threads exist).
+//
+//   build/bench/render_scaling [FRAMES [ROUNDS]]   (default 120 5)
+//
+// What is compared, at 1280x720, the UR5 moving through FRAMES poses of a sweep:
+//   bare      mjv_updateScene + mjr_render + mjr_overlay + mjr_readPixels of the same look in
+//             MuJoCo's own terms (the shadow map's size, the see-through robot, the floor
+//             plane, the shadow-casting light from above, the two traces as line geoms, the
+//             overlay text), without multisampling (as the videos draw now) and with 4x (as
+//             they drew before); not what trajsim adds: the background gradient, fxaa, the
+//             rows turned top-down, the frame sent to the parent
+//   renderer  trajsim's Renderer with the Omega's look (render_run's defaults: no
+//             multisampling, fxaa; floor, shadows, the background gradient, two traces of 200
+//             segments, the overlay), frames drawn in one process
+//   workers W render_frames with W workers of that Renderer, the frames handed to a sink that
+//             drops them; set-up (fork, OSMesa context) included
+// Each child runs with LP_NUM_THREADS as the row says (render_frames sets max(1, CPUs / W)).
+#include <mujoco/mujoco.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <GL/osmesa.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "trajsim/model/robot.hpp"
+#include "trajsim/render/frame_workers.hpp"
+#include "trajsim/render/render_run.hpp"
+#include "trajsim/render/renderer.hpp"
+
+namespace {
+
+using namespace trajsim::sim;
+using Clock = std::chrono::steady_clock;
+
+constexpr int kWidth = 1280, kHeight = 720;
+
+struct Setup {
+  Robot robot;
+  int shadow = 2048;  // RendererOptions' default
+  std::vector<Eigen::Vector3d> arc;
+  View view;
+};
+
+const Setup* g_setup = nullptr;
+
+// pose k of a sweep of every joint
+std::vector<double> pose(const Setup& s, long k) {
+  const mjModel* m = s.robot.model();
+  std::vector<double> q(m->qpos0, m->qpos0 + m->nq);
+  const double base[6] = {0.3, -1.2, 1.0, -1.4, -1.57, 0.0};
+  for (int j = 0; j < s.robot.dof(); ++j) q[s.robot.joints()[j].qpos_adr] = base[j] + 0.4 * std::sin(0.05 * k + j);
+  return q;
+}
+
+// runs fn in a forked child with LP_NUM_THREADS = threads (-1: unset) and returns what it
+// returns (a duration [s]), or NaN when the child failed
+double in_child(int threads, const std::function<double()>& fn) {
+  int p[2];
+  if (::pipe(p) != 0) return NAN;
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::close(p[0]);
+    if (threads >= 0) ::setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 1);
+    else ::unsetenv("LP_NUM_THREADS");
+    const double v = fn();
+    (void)!::write(p[1], &v, sizeof v);
+    ::_exit(0);
+  }
+  ::close(p[1]);
+  double v = NAN;
+  if (::read(p[0], &v, sizeof v) != sizeof v) v = NAN;
+  ::close(p[0]);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return v;
+}
+
+Decorations decorations(long k) {
+  const Setup& s = *g_setup;
+  Decorations deco;
+  Trace measured{s.arc, {0.95f, 0.4f, 0.05f, 1}};
+  measured.line_width = 4;
+  Trace reference{s.arc, {0.1f, 0.7f, 0.25f, 1}};
+  reference.line_width = 2;
+  deco.traces = {reference, measured};
+  deco.overlay_left = "scenario\nprofile\ncontroller\ntime\nphase\ntool error\npath deviation\nfrom target";
+  deco.overlay_right = "omega_ur5\nbspline5\ncomputed_torque\n" + std::to_string(k / 30.0) +
+                       " s\nmove (T = 3.1 s)\n0.0001 mm (max 0.0001 mm)\n0.52 mm (max 1.04 mm)\n-";
+  deco.footer_left = "intended tool path\nsimulated tool path";
+  deco.footer_right = "green\norange";
+  return deco;
+}
+
+// the bare loop with `samples` multisamples: frames [s] after the set-up
+double bare(long frames, int samples) {
+  const Setup& s = *g_setup;
+  OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+  std::vector<unsigned char> window(4 * static_cast<std::size_t>(kWidth) * kHeight);
+  if (!ctx || !OSMesaMakeCurrent(ctx, window.data(), GL_UNSIGNED_BYTE, kWidth, kHeight)) return NAN;
+  mjModel* m = mj_copyModel(nullptr, s.robot.model());
+  m->vis.global.offwidth = kWidth;
+  m->vis.global.offheight = kHeight;
+  m->vis.quality.offsamples = samples;
+  m->vis.quality.shadowsize = s.shadow;
+  mjData* d = mj_makeData(m);
+  mjvScene scn;
+  mjv_defaultScene(&scn);
+  mjv_makeScene(m, &scn, 2000);
+  mjrContext con;
+  mjr_defaultContext(&con);
+  mjr_makeContext(m, &con, mjFONTSCALE_150);
+  mjr_setBuffer(mjFB_OFFSCREEN, &con);
+  mjvOption opt;
+  mjv_defaultOption(&opt);
+  mjvCamera cam;
+  mjv_defaultCamera(&cam);
+  for (int i = 0; i < 3; ++i) cam.lookat[i] = s.view.lookat[i];
+  cam.distance = s.view.distance;
+  cam.azimuth = s.view.azimuth;
+  cam.elevation = s.view.elevation;
+  const mjrRect viewport = {0, 0, kWidth, kHeight};
+  std::vector<unsigned char> rgb(3 * static_cast<std::size_t>(kWidth) * kHeight);
+  const auto t0 = Clock::now();
+  for (long k = 0; k < frames; ++k) {
+    const auto q = pose(s, k);
+    std::copy(q.begin(), q.end(), d->qpos);
+    mj_kinematics(m, d);
+    mj_comPos(m, d);
+    mj_camlight(m, d);
+    mjv_updateScene(m, d, &opt, nullptr, &cam, mjCAT_ALL, &scn);
+    for (int g = 0; g < scn.ngeom; ++g) {
+      scn.geoms[g].rgba[3] *= 0.35f;
+      scn.geoms[g].transparent = 1;
+    }
+    const mjtNum size[3] = {15, 15, 0.75}, pos[3] = {0, 0, 0};
+    const float floor_rgba[4] = {0.55f, 0.57f, 0.6f, 1};
+    mjv_initGeom(scn.geoms + scn.ngeom++, mjGEOM_PLANE, size, pos, nullptr, floor_rgba);
+    mjvLight& l = scn.lights[scn.nlight++];
+    l = mjvLight{};
+    const float dir[3] = {0.28f, 0.14f, -0.95f};
+    for (int i = 0; i < 3; ++i) {
+      l.pos[i] = static_cast<float>(s.view.lookat[i] - 3 * dir[i]);
+      l.dir[i] = dir[i];
+      l.diffuse[i] = 0.55f;
+    }
+    l.directional = 1;
+    l.castshadow = 1;
+    // the two traces as MuJoCo line geoms, the overlay as mjr_overlay draws it
+    for (int t = 0; t < 2; ++t) {
+      const float rgba[4] = {t ? 0.95f : 0.1f, t ? 0.4f : 0.7f, t ? 0.05f : 0.25f, 1};
+      for (std::size_t i = 1; i < s.arc.size() && scn.ngeom < scn.maxgeom; ++i) {
+        mjvGeom* g = scn.geoms + scn.ngeom++;
+        mjv_initGeom(g, mjGEOM_LINE, nullptr, nullptr, nullptr, rgba);
+        const Eigen::Vector3d& a = s.arc[i - 1];
+        const Eigen::Vector3d& b = s.arc[i];
+        mjv_makeConnector(g, mjGEOM_LINE, t ? 4 : 2, a.x(), a.y(), a.z(), b.x(), b.y(), b.z());
+      }
+    }
+    mjr_render(viewport, &scn, &con);
+    const Decorations deco = decorations(k);
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, deco.overlay_left.c_str(), deco.overlay_right.c_str(), &con);
+    mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, viewport, deco.footer_left.c_str(), deco.footer_right.c_str(), &con);
+    mjr_readPixels(rgb.data(), nullptr, viewport, &con);
+  }
+  const double t = std::chrono::duration<double>(Clock::now() - t0).count();
+  mjr_freeContext(&con);
+  mjv_freeScene(&scn);
+  mj_deleteData(d);
+  mj_deleteModel(m);
+  OSMesaDestroyContext(ctx);
+  return t;
+}
+
+// the Omega's look: render_run's anti-aliasing, the see-through robot
+RendererOptions look() {
+  const RenderOptions video;
+  RendererOptions o;
+  o.width = kWidth;
+  o.height = kHeight;
+  o.samples = video.samples;
+  o.fxaa = video.fxaa;
+  o.shadow_size = g_setup->shadow;
+  o.robot_alpha = 0.35;
+  return o;
+}
+
+// the Renderer drawing frames in this (child) process: [s] after the set-up
+double renderer_here(long frames) {
+  auto r = Renderer::create(g_setup->robot.model(), look());
+  if (!r) return NAN;
+  const auto t0 = Clock::now();
+  for (long k = 0; k < frames; ++k) (*r)->render(pose(*g_setup, k), g_setup->view, decorations(k));
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// render_frames with `workers` workers, the sink dropping the frames: [s], set-up included
+double pool(long frames, int workers) {
+  FrameJob job;
+  job.frames = frames;
+  job.width = kWidth;
+  job.height = kHeight;
+  job.workers = workers;
+  job.setup = []() -> trajsim::Result<FrameFunction> {
+    auto made = Renderer::create(g_setup->robot.model(), look());
+    if (!made) return made.error();
+    std::shared_ptr<Renderer> r = std::move(made).value();
+    return FrameFunction(
+        [r](long k) -> const Image& { return r->render(pose(*g_setup, k), g_setup->view, decorations(k)); });
+  };
+  const auto t0 = Clock::now();
+  auto stats = render_frames(job, [](long, const Image&) -> std::optional<trajsim::Error> { return std::nullopt; });
+  if (!stats) {
+    std::fprintf(stderr, "render_frames: %s\n", stats.error().message.c_str());
+    return NAN;
+  }
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? NAN : v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const long frames = argc > 1 ? std::atol(argv[1]) : 120;
+  const int rounds = argc > 2 ? std::atoi(argv[2]) : 5;
+  const char* env = std::getenv("TRAJSIM_SOURCE_DIR");
+  const std::string dir = env != nullptr && *env != '\0' ? env : TRAJSIM_DEFAULT_SOURCE_DIR;
+  auto robot = Robot::load(dir + "/models/ur5/ur5.urdf");
+  if (!robot) {
+    std::fprintf(stderr, "%s\n", robot.error().message.c_str());
+    return 1;
+  }
+  Setup setup{std::move(robot).value(), 2048, {}, {}};
+  for (int i = 0; i <= 200; ++i) setup.arc.emplace_back(-0.5 * std::cos(i * 0.01), -0.5 * std::sin(i * 0.01), 0.4);
+  setup.view.lookat = Eigen::Vector3d(-0.3, 0.0, 0.35);
+  setup.view.distance = 2.0;
+  setup.view.azimuth = 90;
+  setup.view.elevation = -70;
+  g_setup = &setup;
+
+  const int cpus = available_cpus();
+  struct Row {
+    std::string name;
+    int threads;  // LP_NUM_THREADS of the child (0: rasterizing in its own thread; -1: unset)
+    std::function<double()> run;
+    std::vector<double> fps;
+  };
+  const std::string all = std::to_string(cpus) + " rasterizer threads";
+  std::vector<Row> rows = {
+      {"bare loop, in its own thread", 0, [&] { return bare(frames, 0); }, {}},
+      {"bare loop, " + all, cpus, [&] { return bare(frames, 0); }, {}},
+      {"Renderer in one process, in its own thread", 0, [&] { return renderer_here(frames); }, {}},
+      {"Renderer in one process, " + all, cpus, [&] { return renderer_here(frames); }, {}},
+  };
+  const int max_workers = std::max(3, cpus + 1);
+  for (int w = 1; w <= max_workers; ++w) {
+    rows.push_back({"render_frames, " + std::to_string(w) + " worker" + (w > 1 ? "s" : ""),
+                    -1,
+                    [&, w] { return pool(frames, w); },
+                    {}});
+  }
+  rows.push_back({"bare loop, MSAA 4, in its own thread", 0, [&] { return bare(frames, 4); }, {}});
+  rows.push_back({"bare loop, MSAA 4, " + all, cpus, [&] { return bare(frames, 4); }, {}});
+  std::printf("render_scaling: %ld frames at %dx%d, shadow map %d, %d CPUs, %d rounds (medians, range)\n", frames,
+              kWidth, kHeight, setup.shadow, cpus, rounds);
+  for (int r = 0; r < rounds; ++r) {
+    for (Row& row : rows) row.fps.push_back(frames / in_child(row.threads, row.run));
+  }
+  // a worker of W rasterizes in its own thread when W >= CPUs, else with CPUs / W threads
+  // (render_frames): its throughput against the bare loop's rasterizing the same way
+  const double bare_one = median(rows[0].fps), bare_all = median(rows[1].fps);
+  const double pool_one = median(rows[4].fps);
+  std::printf("%-44s %8s %13s %26s %14s\n", "", "fps", "range", "per worker / bare (threads)", "x 1 worker");
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const Row& row = rows[i];
+    const auto [lo, hi] = std::minmax_element(row.fps.begin(), row.fps.end());
+    std::printf("%-44s %8.1f %6.1f-%-6.1f", row.name.c_str(), median(row.fps), *lo, *hi);
+    if (i >= 4 && i < 4 + static_cast<std::size_t>(max_workers)) {
+      const int workers = static_cast<int>(i) - 3;
+      const int threads = workers >= cpus ? 0 : cpus / workers;
+      const double bare = threads == 0 ? bare_one : threads == cpus ? bare_all : NAN;
+      std::printf(" %20.2f (%d) %14.2f", median(row.fps) / workers / bare, threads, median(row.fps) / pool_one);
+    }
+    std::printf("\n");
+  }
+  return 0;
+}
