@@ -174,6 +174,9 @@ BENCHMARK(BM_Renderer)
     ->Args({1280, 720, 0, 2, 2048, 1})
     ->Args({1280, 720, 0, 2, 1024, 1})
     ->Args({1280, 720, 0, 2, 512, 1})
+    ->Args({1280, 720, 0, 1, 2048, 1})
+    ->Args({1280, 720, 0, 0, 2048, 1})
+    ->Args({1280, 720, 0, 0, 2048, 0})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

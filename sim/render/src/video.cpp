@@ -144,11 +144,36 @@ Result<std::unique_ptr<VideoWriter>> VideoWriter::create(const std::string& path
   char size[32], fps[32];
   std::snprintf(size, sizeof size, "%dx%d", width, height);
   std::snprintf(fps, sizeof fps, "%.10g", options.fps);
-  auto ffmpeg = detail::Subprocess::start(
-      {"ffmpeg",   "-hide_banner", "-loglevel", "error",      "-y",           "-f",   "rawvideo",
-       "-pix_fmt", "rgb24",        "-s",        size,         "-r",           fps,    "-i",
-       "-",        "-c:v",         "libx264",   "-preset",    options.preset, "-crf", std::to_string(options.crf),
-       "-pix_fmt", "yuv420p",      "-movflags", "+faststart", "-f",           "mp4",  state->file.temp_path()});
+  auto ffmpeg = detail::Subprocess::start({"ffmpeg",
+                                           "-hide_banner",
+                                           "-loglevel",
+                                           "error",
+                                           "-y",
+                                           "-f",
+                                           "rawvideo",
+                                           "-pix_fmt",
+                                           "rgb24",
+                                           "-s",
+                                           size,
+                                           "-r",
+                                           fps,
+                                           "-i",
+                                           "-",
+                                           "-c:v",
+                                           "libx264",
+                                           "-threads",
+                                           "1",
+                                           "-preset",
+                                           options.preset,
+                                           "-crf",
+                                           std::to_string(options.crf),
+                                           "-pix_fmt",
+                                           "yuv420p",
+                                           "-movflags",
+                                           "+faststart",
+                                           "-f",
+                                           "mp4",
+                                           state->file.temp_path()});
   if (!ffmpeg) return Error{path + ": " + ffmpeg.error().message};
   state->ffmpeg = std::move(ffmpeg).value();
   return std::unique_ptr<VideoWriter>(new VideoWriter(std::move(state)));

@@ -49,8 +49,11 @@ struct VideoOptions {
 };
 
 /// Streams frames into an H.264 MP4 through the ffmpeg program:
-///   ffmpeg -f rawvideo -pix_fmt rgb24 -s WxH -r FPS -i - -c:v libx264
+///   ffmpeg -f rawvideo -pix_fmt rgb24 -s WxH -r FPS -i - -c:v libx264 -threads 1
 ///          -preset P -crf C -pix_fmt yuv420p -movflags +faststart -f mp4 TEMP
+/// One encoder thread: the frames are drawn by one process per CPU already (frame_workers.hpp),
+/// and x264's own threads cost 1.50 s of CPU for the Omega's 120 frames against 1.07 s in one
+/// thread (the same bytes), which encodes 110 frames/s, four times what the workers draw.
 /// The file appears under its final name only after finish() succeeds.
 class VideoWriter {
  public:
