@@ -1,8 +1,8 @@
 // Rendering throughput of the Omega video's look: a bare MuJoCo loop of the same look, the
 // Renderer in one process, and render_frames with 1, 2, 3 worker processes, measured side by
-// side in one run (rounds interleaved, medians). Not a Google Benchmark: every measurement
-// runs in a forked child, so that this process never loads OSMesa (render_frames cannot fork
-// a process whose llvmpipe threads exist).
+// side in one run (rounds interleaved; medians, and ratios taken within each round). Not a
+// Google Benchmark: every bare loop and in-process Renderer runs in a forked child, so that
+// this process never loads OSMesa and render_frames can fork its workers from it.
 //
 //   build/bench/render_scaling [FRAMES [ROUNDS]]   (default 120 5)
 //
@@ -12,13 +12,17 @@
 //             plane, the shadow-casting light from above, the two traces as line geoms, the
 //             overlay text), without multisampling (as the videos draw now) and with 4x (as
 //             they drew before); not what trajsim adds: the background gradient, fxaa, the
-//             rows turned top-down, the frame sent to the parent
+//             rows turned top-down, the frame sent to the parent. In one process (rasterizing
+//             in its own thread, or with a rasterizer thread per CPU) and as one process per
+//             CPU side by side (the throughput of them all).
 //   renderer  trajsim's Renderer with the Omega's look (render_run's defaults: no
 //             multisampling, fxaa; floor, shadows, the background gradient, two traces of 200
 //             segments, the overlay), frames drawn in one process
 //   workers W render_frames with W workers of that Renderer, the frames handed to a sink that
-//             drops them; set-up (fork, OSMesa context) included
-// Each child runs with LP_NUM_THREADS as the row says (render_frames sets max(1, CPUs / W)).
+//             drops them, in this process; set-up (fork, OSMesa context) included
+// Per worker: W workers' throughput / W against the bare loop drawing the same way (one
+// worker: the one bare loop with every CPU's rasterizer; one worker per CPU: as many bare
+// loops side by side, per loop).
 #include <mujoco/mujoco.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -66,8 +70,8 @@ std::vector<double> pose(const Setup& s, long k) {
 }
 
 // runs fn in a forked child with LP_NUM_THREADS = threads (-1: unset) and returns what it
-// returns (a duration [s]), or NaN when the child failed
-double in_child(int threads, const std::function<double()>& fn) {
+// returns (frames/s), or NaN when the child failed
+double in_child_value(int threads, const std::function<double()>& fn) {
   int p[2];
   if (::pipe(p) != 0) return NAN;
   const pid_t pid = ::fork();
@@ -102,6 +106,39 @@ Decorations decorations(long k) {
   deco.footer_left = "intended tool path\nsimulated tool path";
   deco.footer_right = "green\norange";
   return deco;
+}
+
+// fn in `n` forked children at once, each with LP_NUM_THREADS = threads: the longest of their
+// durations [s] (each child's own, set-up excluded), NaN when one failed
+double in_children(int n, int threads, const std::function<double()>& fn) {
+  std::vector<int> fds;
+  std::vector<pid_t> pids;
+  for (int i = 0; i < n; ++i) {
+    int p[2];
+    if (::pipe(p) != 0) return NAN;
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      ::close(p[0]);
+      ::setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 1);
+      const double v = fn();
+      (void)!::write(p[1], &v, sizeof v);
+      ::_exit(0);
+    }
+    ::close(p[1]);
+    fds.push_back(p[0]);
+    pids.push_back(pid);
+  }
+  double longest = 0;
+  for (int i = 0; i < n; ++i) {
+    double v = NAN;
+    if (::read(fds[i], &v, sizeof v) != sizeof v) v = NAN;
+    ::close(fds[i]);
+    int status = 0;
+    ::waitpid(pids[i], &status, 0);
+    longest = std::max(longest, v);  // NaN stays NaN: max(NaN, x) = NaN here
+    if (std::isnan(v)) longest = NAN;
+  }
+  return longest;
 }
 
 // the bare loop with `samples` multisamples: frames [s] after the set-up
@@ -262,40 +299,55 @@ int main(int argc, char** argv) {
     std::vector<double> fps;
   };
   const std::string all = std::to_string(cpus) + " rasterizer threads";
+  const std::string side = std::to_string(cpus) + " processes side by side";
   std::vector<Row> rows = {
-      {"bare loop, in its own thread", 0, [&] { return bare(frames, 0); }, {}},
-      {"bare loop, " + all, cpus, [&] { return bare(frames, 0); }, {}},
-      {"Renderer in one process, in its own thread", 0, [&] { return renderer_here(frames); }, {}},
-      {"Renderer in one process, " + all, cpus, [&] { return renderer_here(frames); }, {}},
+      {"bare loop, in its own thread", 0, [&] { return frames / bare(frames, 0); }, {}},
+      {"bare loop, " + all, cpus, [&] { return frames / bare(frames, 0); }, {}},
+      {"bare loop, " + side,
+       0,
+       [&] { return cpus * frames / in_children(cpus, 0, [&] { return bare(frames, 0); }); },
+       {}},
+      {"Renderer in one process, in its own thread", 0, [&] { return frames / renderer_here(frames); }, {}},
+      {"Renderer in one process, " + all, cpus, [&] { return frames / renderer_here(frames); }, {}},
   };
+  const std::size_t first_pool = rows.size();
   const int max_workers = std::max(3, cpus + 1);
   for (int w = 1; w <= max_workers; ++w) {
     rows.push_back({"render_frames, " + std::to_string(w) + " worker" + (w > 1 ? "s" : ""),
                     -1,
-                    [&, w] { return pool(frames, w); },
+                    [&, w] { return frames / pool(frames, w); },
                     {}});
   }
-  rows.push_back({"bare loop, MSAA 4, in its own thread", 0, [&] { return bare(frames, 4); }, {}});
-  rows.push_back({"bare loop, MSAA 4, " + all, cpus, [&] { return bare(frames, 4); }, {}});
-  std::printf("render_scaling: %ld frames at %dx%d, shadow map %d, %d CPUs, %d rounds (medians, range)\n", frames,
-              kWidth, kHeight, setup.shadow, cpus, rounds);
+  rows.push_back({"bare loop, MSAA 4, in its own thread", 0, [&] { return frames / bare(frames, 4); }, {}});
+  rows.push_back({"bare loop, MSAA 4, " + all, cpus, [&] { return frames / bare(frames, 4); }, {}});
+  rows.push_back({"bare loop, MSAA 4, " + side,
+                  0,
+                  [&] { return cpus * frames / in_children(cpus, 0, [&] { return bare(frames, 4); }); },
+                  {}});
+  std::printf("render_scaling: %ld frames at %dx%d, shadow map %d, %d CPUs, %d rounds (frames/s: median, range)\n",
+              frames, kWidth, kHeight, setup.shadow, cpus, rounds);
   for (int r = 0; r < rounds; ++r) {
-    for (Row& row : rows) row.fps.push_back(frames / in_child(row.threads, row.run));
+    for (Row& row : rows) row.fps.push_back(row.threads < 0 ? row.run() : in_child_value(row.threads, row.run));
   }
-  // a worker of W rasterizes in its own thread when W >= CPUs, else with CPUs / W threads
-  // (render_frames): its throughput against the bare loop's rasterizing the same way
-  const double bare_one = median(rows[0].fps), bare_all = median(rows[1].fps);
-  const double pool_one = median(rows[4].fps);
-  std::printf("%-44s %8s %13s %26s %14s\n", "", "fps", "range", "per worker / bare (threads)", "x 1 worker");
+  // W workers against the bare loop drawing the same way in the same round: W >= CPUs workers
+  // rasterize in their own threads, as the CPUs bare loops side by side; one worker has every
+  // CPU's rasterizer thread, as the one bare loop with as many. Medians of the rounds' ratios.
+  const auto ratio = [&](std::size_t a, std::size_t b, double scale) {
+    std::vector<double> v;
+    for (int r = 0; r < rounds; ++r) v.push_back(rows[a].fps[r] / rows[b].fps[r] * scale);
+    return median(v);
+  };
+  std::printf("%-46s %8s %13s %24s %12s\n", "", "frames/s", "range", "per worker / bare loop", "x 1 worker");
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const Row& row = rows[i];
     const auto [lo, hi] = std::minmax_element(row.fps.begin(), row.fps.end());
-    std::printf("%-44s %8.1f %6.1f-%-6.1f", row.name.c_str(), median(row.fps), *lo, *hi);
-    if (i >= 4 && i < 4 + static_cast<std::size_t>(max_workers)) {
-      const int workers = static_cast<int>(i) - 3;
-      const int threads = workers >= cpus ? 0 : cpus / workers;
-      const double bare = threads == 0 ? bare_one : threads == cpus ? bare_all : NAN;
-      std::printf(" %20.2f (%d) %14.2f", median(row.fps) / workers / bare, threads, median(row.fps) / pool_one);
+    std::printf("%-46s %8.1f %6.1f-%-6.1f", row.name.c_str(), median(row.fps), *lo, *hi);
+    if (i >= first_pool && i < first_pool + static_cast<std::size_t>(max_workers)) {
+      const int workers = static_cast<int>(i - first_pool) + 1;
+      if (workers == 1) std::printf(" %24.2f", ratio(i, 1, 1.0));
+      else if (workers == cpus) std::printf(" %24.2f", ratio(i, 2, 1.0));
+      else std::printf(" %24s", "");
+      std::printf(" %12.2f", ratio(i, first_pool, 1.0));
     }
     std::printf("\n");
   }

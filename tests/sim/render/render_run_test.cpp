@@ -80,13 +80,30 @@ TEST(RenderRunTest, RenderRunWritesAVideoAndFramesOfTheWholeRun) {
   EXPECT_EQ(out->plots.size(), 8u);  // q qd qdd jerk error torque tool_deviation tool_acceleration
   for (const auto& plot : out->plots) EXPECT_GT(fs::file_size(plot), 1000u) << plot;
 
-  // the same run rendered again gives the same frames, byte for byte
-  RenderOptions again = o;
-  again.video = false;
-  again.plots = false;
-  const std::string first = read(out->frames_dir + "/frame_00010.png");
-  ASSERT_TRUE(render_run(s, dir, again));
-  EXPECT_EQ(read(out->frames_dir + "/frame_00010.png"), first);
+  // the same run rendered again gives the same frames, byte for byte, by one worker process or
+  // three (each frame is drawn whole by one of them; llvmpipe's pictures do not depend on
+  // which, nor on its rasterizer threads)
+  std::vector<std::string> first;
+  for (long k = 0; k < expected; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "/frame_%05ld.png", k);
+    first.push_back(read(out->frames_dir + name));
+  }
+  for (int workers : {1, 3}) {
+    RenderOptions again = o;
+    again.video = false;
+    again.plots = false;
+    again.workers = workers;
+    auto redone = render_run(s, dir, again);
+    ASSERT_TRUE(redone) << redone.error().message;
+    EXPECT_EQ(redone->frames, expected);
+    for (long k = 0; k < expected; ++k) {
+      char name[32];
+      std::snprintf(name, sizeof name, "/frame_%05ld.png", k);
+      ASSERT_EQ(read(out->frames_dir + name), first[static_cast<std::size_t>(k)])
+          << name << ", " << workers << " workers";
+    }
+  }
   // nothing temporary left in the run directory
   for (const auto& e : fs::directory_iterator(dir)) {
     EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
