@@ -19,7 +19,8 @@
 //             multisampling, fxaa; floor, shadows, the background gradient, two traces of 200
 //             segments, the overlay), frames drawn in one process
 //   workers W render_frames with W workers of that Renderer, the frames handed to a sink that
-//             drops them, in this process; set-up (fork, OSMesa context) included
+//             drops them, in this process; set-up (fork, OSMesa context) included, and without
+//             it ("steady": the frames after each worker's first, over the time they took)
 // Per worker: W workers' throughput / W against the bare loop drawing the same way (one
 // worker: the one bare loop with every CPU's rasterizer; one worker per CPU: as many bare
 // loops side by side, per loop).
@@ -35,6 +36,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -59,6 +61,7 @@ struct Setup {
 };
 
 const Setup* g_setup = nullptr;
+std::map<int, std::vector<double>> g_steady;  // render_frames' steady rate per worker count, per round
 
 // pose k of a sweep of every joint
 std::vector<double> pose(const Setup& s, long k) {
@@ -258,10 +261,20 @@ double pool(long frames, int workers) {
         [r](long k) -> const Image& { return r->render(pose(*g_setup, k), g_setup->view, decorations(k)); });
   };
   const auto t0 = Clock::now();
-  auto stats = render_frames(job, [](long, const Image&) -> std::optional<trajsim::Error> { return std::nullopt; });
+  std::vector<Clock::time_point> arrived;
+  auto stats = render_frames(job, [&](long, const Image&) -> std::optional<trajsim::Error> {
+    arrived.push_back(Clock::now());
+    return std::nullopt;
+  });
   if (!stats) {
     std::fprintf(stderr, "render_frames: %s\n", stats.error().message.c_str());
     return NAN;
+  }
+  // the steady rate: the frames after every worker's first (set-up and the first frames' shader
+  // compilation excluded)
+  if (frames > workers) {
+    g_steady[workers].push_back((frames - workers) /
+                                std::chrono::duration<double>(arrived.back() - arrived[workers - 1]).count());
   }
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
@@ -337,7 +350,8 @@ int main(int argc, char** argv) {
     for (int r = 0; r < rounds; ++r) v.push_back(rows[a].fps[r] / rows[b].fps[r] * scale);
     return median(v);
   };
-  std::printf("%-46s %8s %13s %24s %12s\n", "", "frames/s", "range", "per worker / bare loop", "x 1 worker");
+  std::printf("%-46s %8s %13s %24s %12s %8s\n", "", "frames/s", "range", "per worker / bare loop", "x 1 worker",
+              "steady");
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const Row& row = rows[i];
     const auto [lo, hi] = std::minmax_element(row.fps.begin(), row.fps.end());
@@ -347,7 +361,7 @@ int main(int argc, char** argv) {
       if (workers == 1) std::printf(" %24.2f", ratio(i, 1, 1.0));
       else if (workers == cpus) std::printf(" %24.2f", ratio(i, 2, 1.0));
       else std::printf(" %24s", "");
-      std::printf(" %12.2f", ratio(i, first_pool, 1.0));
+      std::printf(" %12.2f %8.1f", ratio(i, first_pool, 1.0), median(g_steady[workers]));
     }
     std::printf("\n");
   }
