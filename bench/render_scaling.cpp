@@ -72,29 +72,6 @@ std::vector<double> pose(const Setup& s, long k) {
   return q;
 }
 
-// runs fn in a forked child with LP_NUM_THREADS = threads (-1: unset) and returns what it
-// returns (frames/s), or NaN when the child failed
-double in_child_value(int threads, const std::function<double()>& fn) {
-  int p[2];
-  if (::pipe(p) != 0) return NAN;
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::close(p[0]);
-    if (threads >= 0) ::setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 1);
-    else ::unsetenv("LP_NUM_THREADS");
-    const double v = fn();
-    (void)!::write(p[1], &v, sizeof v);
-    ::_exit(0);
-  }
-  ::close(p[1]);
-  double v = NAN;
-  if (::read(p[0], &v, sizeof v) != sizeof v) v = NAN;
-  ::close(p[0]);
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  return v;
-}
-
 Decorations decorations(long k) {
   const Setup& s = *g_setup;
   Decorations deco;
@@ -111,18 +88,19 @@ Decorations decorations(long k) {
   return deco;
 }
 
-// fn in `n` forked children at once, each with LP_NUM_THREADS = threads: the longest of their
-// durations [s] (each child's own, set-up excluded), NaN when one failed
-double in_children(int n, int threads, const std::function<double()>& fn) {
+// fn in `n` forked children at once, each with LP_NUM_THREADS = threads (-1: unset): what
+// each returned, NaN for a child that failed
+std::vector<double> in_children(int n, int threads, const std::function<double()>& fn) {
   std::vector<int> fds;
   std::vector<pid_t> pids;
   for (int i = 0; i < n; ++i) {
     int p[2];
-    if (::pipe(p) != 0) return NAN;
+    if (::pipe(p) != 0) break;
     const pid_t pid = ::fork();
     if (pid == 0) {
       ::close(p[0]);
-      ::setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 1);
+      if (threads >= 0) ::setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 1);
+      else ::unsetenv("LP_NUM_THREADS");
       const double v = fn();
       (void)!::write(p[1], &v, sizeof v);
       ::_exit(0);
@@ -131,17 +109,30 @@ double in_children(int n, int threads, const std::function<double()>& fn) {
     fds.push_back(p[0]);
     pids.push_back(pid);
   }
-  double longest = 0;
-  for (int i = 0; i < n; ++i) {
-    double v = NAN;
-    if (::read(fds[i], &v, sizeof v) != sizeof v) v = NAN;
+  std::vector<double> values(static_cast<std::size_t>(n), NAN);
+  for (std::size_t i = 0; i < fds.size(); ++i) {
+    if (::read(fds[i], &values[i], sizeof(double)) != sizeof(double)) values[i] = NAN;
     ::close(fds[i]);
     int status = 0;
     ::waitpid(pids[i], &status, 0);
-    longest = std::max(longest, v);  // NaN stays NaN: max(NaN, x) = NaN here
-    if (std::isnan(v)) longest = NAN;
   }
-  return longest;
+  return values;
+}
+
+// fn in one child: what it returned (frames/s), or NaN
+double in_child_value(int threads, const std::function<double()>& fn) { return in_children(1, threads, fn)[0]; }
+
+double bare(long frames, int samples);
+
+// the throughput of `n` bare loops side by side [frames/s]: n x frames over the longest of
+// their own durations (set-up excluded); NaN when one failed
+double side_by_side(int n, long frames, int samples) {
+  double longest = 0;
+  for (double t : in_children(n, 0, [&] { return bare(frames, samples); })) {
+    if (std::isnan(t)) return NAN;
+    longest = std::max(longest, t);
+  }
+  return n * frames / longest;
 }
 
 // the bare loop with `samples` multisamples: frames [s] after the set-up
@@ -316,10 +307,7 @@ int main(int argc, char** argv) {
   std::vector<Row> rows = {
       {"bare loop, in its own thread", 0, [&] { return frames / bare(frames, 0); }, {}},
       {"bare loop, " + all, cpus, [&] { return frames / bare(frames, 0); }, {}},
-      {"bare loop, " + side,
-       0,
-       [&] { return cpus * frames / in_children(cpus, 0, [&] { return bare(frames, 0); }); },
-       {}},
+      {"bare loop, " + side, 0, [&] { return side_by_side(cpus, frames, 0); }, {}},
       {"Renderer in one process, in its own thread", 0, [&] { return frames / renderer_here(frames); }, {}},
       {"Renderer in one process, " + all, cpus, [&] { return frames / renderer_here(frames); }, {}},
   };
@@ -333,10 +321,7 @@ int main(int argc, char** argv) {
   }
   rows.push_back({"bare loop, MSAA 4, in its own thread", 0, [&] { return frames / bare(frames, 4); }, {}});
   rows.push_back({"bare loop, MSAA 4, " + all, cpus, [&] { return frames / bare(frames, 4); }, {}});
-  rows.push_back({"bare loop, MSAA 4, " + side,
-                  0,
-                  [&] { return cpus * frames / in_children(cpus, 0, [&] { return bare(frames, 4); }); },
-                  {}});
+  rows.push_back({"bare loop, MSAA 4, " + side, 0, [&] { return side_by_side(cpus, frames, 4); }, {}});
   std::printf("render_scaling: %ld frames at %dx%d, shadow map %d, %d CPUs, %d rounds (frames/s: median, range)\n",
               frames, kWidth, kHeight, setup.shadow, cpus, rounds);
   for (int r = 0; r < rounds; ++r) {

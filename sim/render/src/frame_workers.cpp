@@ -59,6 +59,15 @@ bool read_all(int fd, void* data, std::size_t size, const std::atomic<bool>* can
   return true;
 }
 
+// why frame k does not fit the job, if it does not
+std::optional<std::string> wrong_size(const FrameJob& job, long k, const Image& im) {
+  if (im.width == job.width && im.height == job.height && im.rgb.size() == 3 * std::size_t(im.width) * im.height) {
+    return std::nullopt;
+  }
+  return "frame " + std::to_string(k) + " is " + std::to_string(im.width) + "x" + std::to_string(im.height) +
+         ", the job's frames " + std::to_string(job.width) + "x" + std::to_string(job.height);
+}
+
 // The body of worker w of `workers`: frames w, w + workers, ... into fd; never returns.
 [[noreturn]] void worker_main(const FrameJob& job, int w, int workers, std::optional<int> threads, int fd) {
   // this process dies with its parent, and on Ctrl-C (the parent sees the pipe close)
@@ -77,10 +86,7 @@ bool read_all(int fd, void* data, std::size_t size, const std::atomic<bool>* can
     const std::size_t bytes = 3 * static_cast<std::size_t>(job.width) * job.height;
     for (long k = w; k < job.frames; k += workers) {
       const Image& im = (*draw)(k);
-      if (im.width != job.width || im.height != job.height || im.rgb.size() != bytes) {
-        fail(k, "frame " + std::to_string(k) + " is " + std::to_string(im.width) + "x" + std::to_string(im.height) +
-                    ", the job's frames " + std::to_string(job.width) + "x" + std::to_string(job.height));
-      }
+      if (auto wrong = wrong_size(job, k, im)) fail(k, *wrong);
       const Header h{k, kFrame, static_cast<std::int32_t>(bytes)};
       if (!write_all(fd, &h, sizeof h) || !write_all(fd, im.rgb.data(), bytes)) ::_exit(1);  // the parent left
     }
@@ -206,11 +212,7 @@ Result<FrameStats> render_frames(const FrameJob& job, const FrameSink& sink, con
     for (long k = 0; k < job.frames; ++k) {
       if (interrupted(cancel)) return Error{kInterrupted};
       const Image& im = (*draw)(k);
-      if (im.width != job.width || im.height != job.height) {
-        return Error{"frame " + std::to_string(k) + " is " + std::to_string(im.width) + "x" +
-                     std::to_string(im.height) + ", the job's frames " + std::to_string(job.width) + "x" +
-                     std::to_string(job.height)};
-      }
+      if (auto wrong = wrong_size(job, k, im)) return Error{*wrong};
       if (auto e = sink(k, im)) return *e;
     }
     return stats;

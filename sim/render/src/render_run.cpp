@@ -461,6 +461,15 @@ RendererOptions renderer_options(const RenderOptions& o, int width, int height) 
   return r;
 }
 
+// the encoder's settings of the options
+VideoOptions video_options(const RenderOptions& o) {
+  VideoOptions v;
+  v.fps = o.fps;
+  v.crf = o.crf;
+  v.preset = o.preset;
+  return v;
+}
+
 // one frame of one run at time t
 const Image& draw(Renderer& renderer, RecordedRun& run, double t, const View& base, const RenderOptions& o,
                   const std::string& scenario, bool full_overlay, std::vector<Trace>& traces) {
@@ -770,11 +779,7 @@ Result<RenderOutputs> render_run(const Scenario& s, const std::string& run_dir, 
     // here: the video (ffmpeg encodes while the workers draw) and the PNG frames
     std::unique_ptr<VideoWriter> video;
     if (o.video) {
-      VideoOptions vo;
-      vo.fps = o.fps;
-      vo.crf = o.crf;
-      vo.preset = o.preset;
-      auto w = VideoWriter::create((fs::path(run_dir) / "video.mp4").string(), o.width, o.height, vo);
+      auto w = VideoWriter::create((fs::path(run_dir) / "video.mp4").string(), o.width, o.height, video_options(o));
       if (!w) return w.error();
       video = std::move(w).value();
     }
@@ -881,12 +886,8 @@ Result<ComparisonRenderOutputs> render_comparison(const Scenario& s, const Compa
         return *canvas;
       });
     };
-    VideoOptions vo;
-    vo.fps = o.fps;
-    vo.crf = o.crf;
-    vo.preset = o.preset;
     const std::string path = (fs::path(out_dir) / "side_by_side.mp4").string();
-    auto video = VideoWriter::create(path, job.width, job.height, vo);
+    auto video = VideoWriter::create(path, job.width, job.height, video_options(o));
     if (!video) return video.error();
     Progress progress("render side by side", job.frames, o.quiet);
     auto stats = render_frames(
