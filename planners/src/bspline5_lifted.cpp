@@ -5,7 +5,6 @@
 #include <IpTNLP.hpp>
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <limits>
 #include <mutex>
 #include <stdexcept>
@@ -18,77 +17,106 @@ namespace trajsim::planners::detail {
 namespace {
 
 // the most intervals one constraint depends on (a via point's basis values: nine)
-constexpr int kLocal = 12;
+constexpr int kLocal = 9;
 
-// A second-order forward-mode dual number over up to kLocal local variables: the value, its
-// gradient and its Hessian, carried exactly through + - * /. Only the first k variables are in
-// use (the rest are zero), so the work is O(k^2) per operation.
-struct Hyper {
+// A second-order forward-mode dual number over up to K local variables: the value, its
+// gradient and its Hessian (the lower triangle, packed row by row), carried exactly through
+// + - * /. Only the first k variables are in use (the rest are zero), so the work is O(k^2)
+// per operation; K is the capacity (a span's Gram matrix needs 4, a constraint row 12), and
+// copies cost O(K^2).
+constexpr int packed(int i, int j) { return i * (i + 1) / 2 + j; }  // j <= i
+
+template <int K>
+struct HyperT {
+  static constexpr int kCapacity = K;
   double v = 0;
   int k = 0;
-  std::array<double, kLocal> g{};
-  std::array<double, kLocal * kLocal> H{};
+  std::array<double, K> g{};
+  std::array<double, K*(K + 1) / 2> H{};
 
-  Hyper() = default;
-  explicit Hyper(double x) : v(x) {}
-  double hess(int i, int j) const { return H[static_cast<size_t>(i * kLocal + j)]; }
-  double& hess(int i, int j) { return H[static_cast<size_t>(i * kLocal + j)]; }
+  HyperT() = default;
+  explicit HyperT(double x) : v(x) {}
+  double hess(int i, int j) const { return H[static_cast<size_t>(i >= j ? packed(i, j) : packed(j, i))]; }
+  int used() const { return k * (k + 1) / 2; }
 };
 
-Hyper operator+(Hyper a, const Hyper& b) {
+template <int K>
+HyperT<K> operator+(HyperT<K> a, const HyperT<K>& b) {
   a.v += b.v;
   a.k = std::max(a.k, b.k);
   for (int i = 0; i < b.k; ++i) a.g[i] += b.g[i];
-  for (int i = 0; i < b.k; ++i) {
-    for (int j = 0; j < b.k; ++j) a.hess(i, j) += b.hess(i, j);
-  }
+  for (int t = 0; t < b.used(); ++t) a.H[t] += b.H[t];
   return a;
 }
-Hyper operator*(double s, Hyper a) {
+template <int K>
+HyperT<K> operator*(double s, HyperT<K> a) {
   a.v *= s;
   for (int i = 0; i < a.k; ++i) a.g[i] *= s;
-  for (int i = 0; i < a.k; ++i) {
-    for (int j = 0; j < a.k; ++j) a.hess(i, j) *= s;
-  }
+  for (int t = 0; t < a.used(); ++t) a.H[t] *= s;
   return a;
 }
-Hyper operator-(const Hyper& a, const Hyper& b) { return a + (-1.0) * b; }
-Hyper operator*(const Hyper& a, const Hyper& b) {
-  Hyper c;
+template <int K>
+HyperT<K> operator-(const HyperT<K>& a, const HyperT<K>& b) {
+  return a + (-1.0) * b;
+}
+template <int K>
+HyperT<K> operator*(const HyperT<K>& a, const HyperT<K>& b) {
+  HyperT<K> c;
   c.v = a.v * b.v;
   c.k = std::max(a.k, b.k);
   for (int i = 0; i < c.k; ++i) c.g[i] = a.v * b.g[i] + b.v * a.g[i];
-  for (int i = 0; i < c.k; ++i) {
-    for (int j = 0; j < c.k; ++j) {
-      c.hess(i, j) = a.v * b.hess(i, j) + b.v * a.hess(i, j) + a.g[i] * b.g[j] + b.g[i] * a.g[j];
-    }
+  for (int i = 0, t = 0; i < c.k; ++i) {
+    for (int j = 0; j <= i; ++j, ++t) c.H[t] = a.v * b.H[t] + b.v * a.H[t] + a.g[i] * b.g[j] + b.g[i] * a.g[j];
   }
   return c;
 }
 // 1 / b: d(1/b) = -db / b^2, d2(1/b) = -d2b / b^2 + 2 db dbᵀ / b^3
-Hyper reciprocal(const Hyper& b) {
-  Hyper r;
+template <int K>
+HyperT<K> reciprocal(const HyperT<K>& b) {
+  HyperT<K> r;
   const double inv = 1 / b.v, inv2 = inv * inv, inv3 = inv2 * inv;
   r.v = inv;
   r.k = b.k;
   for (int i = 0; i < b.k; ++i) r.g[i] = -b.g[i] * inv2;
-  for (int i = 0; i < b.k; ++i) {
-    for (int j = 0; j < b.k; ++j) r.hess(i, j) = -b.hess(i, j) * inv2 + 2 * b.g[i] * b.g[j] * inv3;
+  for (int i = 0, t = 0; i < b.k; ++i) {
+    for (int j = 0; j <= i; ++j, ++t) r.H[t] = -b.H[t] * inv2 + 2 * b.g[i] * b.g[j] * inv3;
   }
   return r;
 }
-Hyper operator/(const Hyper& a, const Hyper& b) { return a * reciprocal(b); }
+template <int K>
+HyperT<K> operator/(const HyperT<K>& a, const HyperT<K>& b) {
+  return a * reciprocal(b);
+}
+
+// a constraint row's coefficients; a span's Gram matrix (its four knots reach at most four
+// intervals: three inside, four at the clamped ends' special knots)
+using Hyper = HyperT<kLocal>;
+using SpanHyper = HyperT<4>;
 
 // 3-point Gauss–Legendre on [-1, 1] (exact for the jerk's square, degree 4 on a span)
 constexpr double kGaussNode[3] = {-0.7745966692414834, 0.0, 0.7745966692414834};
 constexpr double kGaussWeight[3] = {5.0 / 9, 8.0 / 9, 5.0 / 9};
 
+// the weight of h_i in knot u_k (bspline5_knots: six at 0, the middle of the first interval,
+// t_1 .. t_{n-1}, the middle of the last, six at t_n; one interval: its thirds)
+struct KnotWeights {
+  int n = 0;  // intervals
+  double operator()(int k, int i) const {
+    if (k <= 5) return 0;
+    if (n == 1) return k == 6 ? 1.0 / 3 : k == 7 ? 2.0 / 3 : 1.0;
+    if (k == 6) return i == 0 ? 0.5 : 0;
+    if (k <= n + 5) return i < k - 6 ? 1 : 0;
+    if (k == n + 6) return i < n - 1 ? 1 : i == n - 1 ? 0.5 : 0;
+    return 1;
+  }
+};
+
 // The local frame of one constraint or span: knot differences from an origin knot as Hypers
 // over the intervals they involve.
+template <int K>
 class LocalKnots {
  public:
-  LocalKnots(const std::function<double(int, int)>& coef, int intervals, int origin, int first, int last,
-             const double* h)
+  LocalKnots(const KnotWeights& coef, int intervals, int origin, int first, int last, const double* h)
       : coef_(coef), origin_(origin), h_(h) {
     // knot k's weight on interval i changes only near i = k - 7 .. k - 6: scan a safe window
     const int lo = std::max(0, std::min(first, origin) - 9), hi = std::min(intervals, std::max(last, origin) - 3);
@@ -100,12 +128,12 @@ class LocalKnots {
         }
       }
     }
-    if (local_.size() > static_cast<size_t>(kLocal)) throw std::logic_error("LiftedNlp: too many local intervals");
+    if (local_.size() > static_cast<size_t>(K)) throw std::logic_error("LiftedNlp: too many local intervals");
   }
   const std::vector<int>& intervals() const { return local_; }
   // u_k - u_origin
-  Hyper operator()(int k) const {
-    Hyper x;
+  HyperT<K> operator()(int k) const {
+    HyperT<K> x;
     x.k = static_cast<int>(local_.size());
     for (size_t a = 0; a < local_.size(); ++a) {
       const double w = coef_(k, local_[a]) - coef_(origin_, local_[a]);
@@ -116,7 +144,7 @@ class LocalKnots {
   }
 
  private:
-  std::function<double(int, int)> coef_;
+  KnotWeights coef_;
   int origin_;
   const double* h_;
   std::vector<int> local_;
@@ -141,23 +169,13 @@ LiftedNlp::LiftedNlp(LiftedProblem p) : p_(std::move(p)) {
       rows_.push_back({order, i, {{order, i}, {order - 1, i}, {order - 1, i + 1}}, {}});
   }
   rows_per_joint_ = static_cast<int>(rows_.size());
-  const auto coef = [this](int k, int i) { return knot_coefficient(k, i); };
+  const KnotWeights coef{n_};
   for (Row& r : rows_) {
-    r.h = r.kind == 0 ? LocalKnots(coef, n_, 6 + r.index, 2 + r.index, 11 + r.index, nullptr).intervals()
-                      : LocalKnots(coef, n_, r.index + r.kind, r.index + r.kind, r.index + 6, nullptr).intervals();
+    r.h = r.kind == 0
+              ? LocalKnots<kLocal>(coef, n_, 6 + r.index, 2 + r.index, 11 + r.index, nullptr).intervals()
+              : LocalKnots<kLocal>(coef, n_, r.index + r.kind, r.index + r.kind, r.index + 6, nullptr).intervals();
   }
   for (int s = 5; s < m_; ++s) spans_.push_back(s);
-}
-
-// the weight of h_i in knot u_k (bspline5_knots: six at 0, the middle of the first interval,
-// t_1 .. t_{n-1}, the middle of the last, six at t_n; one interval: its thirds)
-double LiftedNlp::knot_coefficient(int k, int i) const {
-  if (k <= 5) return 0;
-  if (n_ == 1) return k == 6 ? 1.0 / 3 : k == 7 ? 2.0 / 3 : 1.0;
-  if (k == 6) return i == 0 ? 0.5 : 0;
-  if (k <= n_ + 5) return i < k - 6 ? 1 : 0;
-  if (k == n_ + 6) return i < n_ - 1 ? 1 : i == n_ - 1 ? 0.5 : 0;
-  return 1;
 }
 
 int LiftedNlp::y_index(int joint, int order, int i) const {
@@ -169,15 +187,14 @@ int LiftedNlp::y_index(int joint, int order, int i) const {
 namespace {
 
 // the coefficients c_r(h) of a row's terms, with their derivatives in the row's local intervals
-std::vector<Hyper> row_coefficients(int kind, int index, int n, const std::function<double(int, int)>& coef,
-                                    const double* h) {
+std::vector<Hyper> row_coefficients(int kind, int index, int n, const KnotWeights& coef, const double* h) {
   if (kind == 0) {
     const int s = 6 + index;
-    const LocalKnots u(coef, n, s, s - 4, s + 5, h);
+    const LocalKnots<kLocal> u(coef, n, s, s - 4, s + 5, h);
     const auto b = basis_functions<5>(u, s, Hyper(0));
     return {b[0], b[1], b[2], b[3], b[4]};
   }
-  const LocalKnots u(coef, n, index + kind, index + kind, index + 6, h);
+  const LocalKnots<kLocal> u(coef, n, index + kind, index + kind, index + 6, h);
   // D^r_i - (6 - r) (D^{r-1}_{i+1} - D^{r-1}_i) / (u_{i+6} - u_{i+r})
   const Hyper f = (6.0 - kind) * reciprocal(u(index + 6));
   Hyper one(1);
@@ -187,9 +204,12 @@ std::vector<Hyper> row_coefficients(int kind, int index, int n, const std::funct
 }  // namespace
 
 std::vector<double> LiftedNlp::lift(const std::vector<double>& h) const {
+  return lift(h, solve_bspline5(times_of(h), p_.points, p_.start, p_.end));
+}
+
+std::vector<double> LiftedNlp::lift(const std::vector<double>& h, const BSpline5& s) const {
   std::vector<double> x(static_cast<size_t>(variables()), 0.0);
   std::copy(h.begin(), h.end(), x.begin());
-  const BSpline5 s = solve_bspline5(times_of(h), p_.points, p_.start, p_.end);
   for (int order = 0; order <= 3; ++order) {
     const Eigen::MatrixXd d = s.derivative_control_points(order);
     for (int j = 0; j < joints_; ++j) {
@@ -245,18 +265,17 @@ void LiftedNlp::scaling(const double* x, double* x_scaling, double* g_scaling) c
 namespace {
 
 // the span's Gram matrix of the quadratic basis, G_rr' = int N_r N_r' dt over [u_s, u_s+1]
-std::array<Hyper, 9> gram(int s, int n, const std::function<double(int, int)>& coef, const double* h,
-                          std::vector<int>* local) {
-  const LocalKnots u(coef, n, s, s - 1, s + 2, h);
+std::array<SpanHyper, 9> gram(int s, int n, const KnotWeights& coef, const double* h, std::vector<int>* local) {
+  const LocalKnots<SpanHyper::kCapacity> u(coef, n, s, s - 1, s + 2, h);
   if (local != nullptr) *local = u.intervals();
-  const Hyper width = u(s + 1);
-  std::array<Hyper, 9> G{};
+  const SpanHyper width = u(s + 1);
+  std::array<SpanHyper, 9> G{};
   for (int g = 0; g < 3; ++g) {
-    const Hyper t = (0.5 * (1 + kGaussNode[g])) * width;
+    const SpanHyper t = (0.5 * (1 + kGaussNode[g])) * width;
     const auto b = basis_functions<2>(u, s, t);
-    const Hyper w = (0.5 * kGaussWeight[g]) * width;
+    const SpanHyper w = (0.5 * kGaussWeight[g]) * width;
     for (int r = 0; r < 3; ++r) {
-      const Hyper wb = w * b[static_cast<size_t>(r)];
+      const SpanHyper wb = w * b[static_cast<size_t>(r)];
       for (int c = 0; c <= r; ++c)
         G[static_cast<size_t>(r * 3 + c)] = G[static_cast<size_t>(r * 3 + c)] + wb * b[static_cast<size_t>(c)];
     }
@@ -271,8 +290,8 @@ std::array<Hyper, 9> gram(int s, int n, const std::function<double(int, int)>& c
 
 struct LiftedNlp::Cache {
   std::vector<double> h;
-  std::vector<std::vector<Hyper>> rows;    // per structural row: its terms' coefficients
-  std::vector<std::array<Hyper, 9>> gram;  // per span of spans_
+  std::vector<std::vector<Hyper>> rows;        // per structural row: its terms' coefficients
+  std::vector<std::array<SpanHyper, 9>> gram;  // per span of spans_
   std::vector<std::vector<int>> span_local;
 };
 
@@ -280,7 +299,7 @@ const LiftedNlp::Cache& LiftedNlp::at(const double* x) const {
   if (!cache_) cache_ = std::make_shared<Cache>();
   Cache& c = *cache_;
   if (c.h.size() == static_cast<size_t>(n_) && std::equal(c.h.begin(), c.h.end(), x)) return c;
-  const auto coef = [this](int k, int i) { return knot_coefficient(k, i); };
+  const KnotWeights coef{n_};
   c.h.assign(x, x + n_);
   c.rows.resize(rows_.size());
   for (size_t r = 0; r < rows_.size(); ++r) c.rows[r] = row_coefficients(rows_[r].kind, rows_[r].index, n_, coef, x);
@@ -323,7 +342,7 @@ void LiftedNlp::objective_gradient(const double* x, double* grad) const {
       for (int r = 0; r < 3; ++r) {
         const double yr = x[y_index(j, 3, s - 5 + r)];
         for (int c = 0; c < 3; ++c) {
-          const Hyper& g = G[static_cast<size_t>(r * 3 + c)];
+          const SpanHyper& g = G[static_cast<size_t>(r * 3 + c)];
           const double yc = x[y_index(j, 3, s - 5 + c)];
           grad[y_index(j, 3, s - 5 + r)] += 2 * p_.weights.jerk * g.v * yc;
           for (size_t a = 0; a < local.size(); ++a) grad[local[a]] += p_.weights.jerk * g.g[a] * yr * yc;
@@ -588,10 +607,8 @@ std::mutex ipopt_mutex;
 
 }  // namespace
 
-LiftedSolution solve_lifted(const LiftedProblem& p, const std::vector<double>& h_start, double tolerance,
-                            int max_iterations) {
-  const LiftedNlp nlp(p);
-  Ipopt::SmartPtr<IpoptAdapter> adapter = new IpoptAdapter(nlp, nlp.lift(h_start));
+LiftedSolution run_ipopt(Ipopt::TNLP* problem, double tolerance, int max_iterations) {
+  Ipopt::SmartPtr<Ipopt::TNLP> tnlp = problem;  // the caller's SmartPtr keeps it alive
   std::lock_guard<std::mutex> lock(ipopt_mutex);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetStringValue("sb", "yes");  // no banner
@@ -610,13 +627,20 @@ LiftedSolution solve_lifted(const LiftedProblem& p, const std::vector<double>& h
   LiftedSolution out;
   if (app->Initialize() != Ipopt::Solve_Succeeded) {
     out.status = "IPOPT failed to initialize";
-    out.h = h_start;
     return out;
   }
-  const Ipopt::ApplicationReturnStatus s = app->OptimizeTNLP(Ipopt::GetRawPtr(adapter));
+  const Ipopt::ApplicationReturnStatus s = app->OptimizeTNLP(tnlp);
   out.status = status_name(s);
   out.solved = s == Ipopt::Solve_Succeeded || s == Ipopt::Solved_To_Acceptable_Level;
   if (Ipopt::IsValid(app->Statistics())) out.iterations = app->Statistics()->IterationCount();
+  return out;
+}
+
+LiftedSolution solve_lifted(const LiftedProblem& p, const std::vector<double>& h_start, double tolerance,
+                            int max_iterations) {
+  const LiftedNlp nlp(p);
+  Ipopt::SmartPtr<IpoptAdapter> adapter = new IpoptAdapter(nlp, nlp.lift(h_start));
+  LiftedSolution out = run_ipopt(Ipopt::GetRawPtr(adapter), tolerance, max_iterations);
   if (adapter->solution.size() == static_cast<size_t>(nlp.variables())) {
     out.h.assign(adapter->solution.begin(), adapter->solution.begin() + nlp.intervals());
   } else {

@@ -36,6 +36,10 @@
 
 #include "trajsim/planners/bspline5_optimizer.hpp"
 
+namespace Ipopt {
+class TNLP;
+}
+
 namespace trajsim::planners::detail {
 
 /// The data of one problem: via points (n + 1) x joints; end derivatives 3 x joints (rows v, a,
@@ -65,6 +69,8 @@ class LiftedNlp {
 
   /// The lifted point of intervals h: h, and the spline's control points of every order.
   std::vector<double> lift(const std::vector<double>& h) const;
+  /// The same from the spline already solved at h (solve_bspline5 of times_of(h)).
+  std::vector<double> lift(const std::vector<double>& h, const BSpline5& spline) const;
   /// Variable bounds (the end conditions fixed; infinity where unbounded).
   void bounds(std::vector<double>& lower, std::vector<double>& upper) const;
 
@@ -117,7 +123,6 @@ class LiftedNlp {
   std::vector<int> spans_;  // the knot spans of the jerk integral
 
   int y_index(int joint, int order, int i) const;
-  double knot_coefficient(int knot, int interval) const;
 };
 
 /// The outcome of the interior-point solve.
@@ -131,5 +136,10 @@ struct LiftedSolution {
 /// IPOPT (MUMPS, exact Hessian) on the lifted problem from intervals h_start.
 LiftedSolution solve_lifted(const LiftedProblem& p, const std::vector<double>& h_start, double tolerance,
                             int max_iterations);
+
+/// How an IPOPT run ended: status, solved, iterations (h is left to the caller).
+/// One run at a time in the process (MUMPS as IPOPT 3.11 drives it keeps global state); the
+/// options are the ones both formulations share (user scaling, adaptive barrier, AMD ordering).
+LiftedSolution run_ipopt(Ipopt::TNLP* problem, double tolerance, int max_iterations);
 
 }  // namespace trajsim::planners::detail
