@@ -192,6 +192,7 @@ void bspline5_scaling(benchmark::State& state) {
   planners::BSpline5OptimizerOptions options;
   if (state.range(1) == 1) options.method = planners::BSpline5Method::slsqp;
   if (state.range(1) == 2) options.method = planners::BSpline5Method::interior_point;
+  if (state.range(1) == 3) options.method = planners::BSpline5Method::reduced_interior_point;
   int iterations = 0;
   double objective = 0;
   for (auto _ : state) {
@@ -215,6 +216,17 @@ BENCHMARK(bspline5_scaling)
     ->Args({33, 1})
     ->Args({100, 1})
     ->Args({10, 2})
+    ->Args({20, 2})
+    ->Args({33, 2})
+    ->Args({50, 2})
+    ->Args({70, 2})
+    ->Args({100, 2})
+    ->Args({10, 3})
+    ->Args({20, 3})
+    ->Args({33, 3})
+    ->Args({50, 3})
+    ->Args({70, 3})
+    ->Args({100, 3})
     ->ArgNames({"points", "method"})
     ->Unit(benchmark::kMillisecond);
 

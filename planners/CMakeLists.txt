@@ -19,6 +19,7 @@ add_library(trajsim_planners
   src/bspline5.cpp
   src/bspline5_optimizer.cpp
   src/bspline5_lifted.cpp
+  src/bspline5_reduced.cpp
   src/shaper.cpp
   src/stop.cpp
   src/topp.cpp

@@ -12,6 +12,7 @@
 
 #include "bspline5_internal.hpp"
 #include "bspline5_lifted.hpp"
+#include "bspline5_reduced.hpp"
 
 namespace trajsim::planners {
 namespace {
@@ -349,29 +350,43 @@ Result<BSpline5Optimum> optimize_bspline5(const std::vector<std::vector<double>>
     return Error{"ends: no uniform time scaling of the via points meets the limits with these end derivatives"};
   const std::vector<double> h0 = *start;
 
-  const bool interior_point = options.method == BSpline5Method::interior_point ||
-                              (options.method == BSpline5Method::automatic && n >= kInteriorPointIntervals);
+  const bool automatic = options.method == BSpline5Method::automatic;
+  const bool reduced = options.method == BSpline5Method::reduced_interior_point ||
+                       (automatic && n >= kInteriorPointIntervals && n < kReducedIntervals);
+  const bool interior_point = reduced || options.method == BSpline5Method::interior_point ||
+                              (automatic && n >= kInteriorPointIntervals);
   if (interior_point) {
-    // IPOPT on the lifted problem; its result is re-solved as the spline itself and checked
-    // against the limits like any other point (it keeps the lifted equalities to 1e-10)
-    const detail::LiftedSolution lifted = detail::solve_lifted({p.points, p.start, p.end, p.limit, p.weights, lower},
-                                                               h0, options.relative_tolerance * 1e-2,
-                                                               options.max_evaluations);
-    solves += 1;
+    // an interior point's result is re-solved as the spline itself and checked against the
+    // limits like any other point (IPOPT keeps the lifted equalities to 1e-10; the reduced
+    // one's iterates are splines already)
+    const detail::LiftedProblem lp{p.points, p.start, p.end, p.limit, p.weights, lower};
+    const double tol = options.relative_tolerance * 1e-2;
     const Evaluation at_start = evaluate(p, h0, solves);
-    const Evaluation found = evaluate(p, lifted.h, solves);
-    const bool usable = found.worst <= kFeasibleTol && found.objective <= at_start.objective;
-    const auto report = [&](const std::vector<double>& h, const std::string& status) {
-      auto out = make_optimum(p, h, solves, lifted.iterations, status, clock_start);
+    detail::LiftedSolution found;
+    std::string status;
+    bool usable = false;
+    const auto attempt = [&](bool use_reduced, const std::string& name) {
+      found = use_reduced ? detail::solve_reduced(lp, h0, tol, options.max_evaluations)
+                          : detail::solve_lifted(lp, h0, tol, options.max_evaluations);
+      solves += 1;
+      const Evaluation e = evaluate(p, found.h, solves);
+      usable = e.worst <= kFeasibleTol && e.objective <= at_start.objective;
+      status = (status.empty() ? "" : status + "; then ") + name + ": " + found.status;
+      return found.solved && usable;
+    };
+    const auto report = [&](const std::vector<double>& h, const std::string& text) {
+      auto out = make_optimum(p, h, solves, found.iterations, text, clock_start);
       out.objective = weights.time * out.execution_time;
       for (double v : out.jerk_integral) out.objective += weights.jerk * v;
       return out;
     };
-    if (lifted.solved && usable) return report(lifted.h, "IPOPT: " + lifted.status);
+    // the reduced interior point first where it is chosen, IPOPT on the lifted problem should
+    // it not converge (or when chosen)
+    if (reduced && attempt(true, "interior point")) return report(found.h, status);
+    if (attempt(false, "IPOPT")) return report(found.h, status);
     // too large for SLSQP to take over: the better feasible point of the two
     if (n >= kMaxSlsqpIntervals) {
-      return usable ? report(lifted.h, "IPOPT: " + lifted.status)
-                    : report(h0, "IPOPT: " + lifted.status + "; the feasible start returned");
+      return usable ? report(found.h, status) : report(h0, status + "; the feasible start returned");
     }
     // not solved, or not feasible once re-solved: SLSQP from the start, as with method slsqp
   } else if (n >= kMaxSlsqpIntervals) {

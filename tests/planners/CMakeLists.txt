@@ -11,6 +11,7 @@ set(planner_tests
   bspline5_test
   bspline5_optimizer_test
   bspline5_lifted_test
+  bspline5_reduced_test
   planner_test
   request_test
   result_test
@@ -24,5 +25,6 @@ foreach(t IN LISTS planner_tests)
 endforeach()
 # the lifted B-spline problem is internal: its header sits in planners/src
 target_include_directories(bspline5_lifted_test PRIVATE ${PROJECT_SOURCE_DIR}/planners/src)
+target_include_directories(bspline5_reduced_test PRIVATE ${PROJECT_SOURCE_DIR}/planners/src)
 # the Ruckig reference data under tests/data/ruckig/
 target_compile_definitions(scurve_general_test PRIVATE TRAJSIM_DEFAULT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -14,50 +14,14 @@
 #include <random>
 
 #include "bspline5_internal.hpp"
+#include "support/bspline5_problems.hpp"
 
 namespace trajsim::planners::detail {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// a random problem: n intervals, `joints` joints, via points on a smooth curve with noise,
-// random end derivatives (or rest), random limits (some unset)
-LiftedProblem random_problem(std::mt19937_64& rng, int n, int joints, bool at_rest, double jerk_weight) {
-  std::uniform_real_distribution<double> u(-1, 1);
-  LiftedProblem p;
-  p.points.resize(n + 1, joints);
-  for (int k = 0; k <= n; ++k) {
-    for (int j = 0; j < joints; ++j) p.points(k, j) = std::sin(0.4 * k + j) + 0.2 * u(rng);
-  }
-  p.start = Eigen::MatrixXd::Zero(3, joints);
-  p.end = Eigen::MatrixXd::Zero(3, joints);
-  if (!at_rest) {
-    for (int r = 0; r < 3; ++r) {
-      for (int j = 0; j < joints; ++j) {
-        p.start(r, j) = u(rng);
-        p.end(r, j) = u(rng);
-      }
-    }
-  }
-  for (int kind = 0; kind < 3; ++kind) {
-    for (int j = 0; j < joints; ++j)
-      p.limit[static_cast<size_t>(kind)].push_back(u(rng) > -0.5 ? 5 + 10 * u(rng) + 10 : kInf);
-  }
-  p.weights = {1.0, jerk_weight};
-  p.lower.assign(static_cast<size_t>(n), 1e-3);
-  return p;
-}
-
-std::vector<double> random_intervals(std::mt19937_64& rng, int n) {
-  std::uniform_real_distribution<double> gap(0.2, 1.5);
-  std::vector<double> h(static_cast<size_t>(n));
-  for (double& x : h) x = gap(rng);
-  return h;
-}
-
-// the sizes tried: one interval (the knots at its thirds), two, three (the end knots' special
-// cases overlap), and longer paths
-const int kSizes[] = {1, 2, 3, 4, 7, 12};
+using testing::kSizes;
+using testing::random_intervals;
+using testing::random_problem;
 
 TEST(BSpline5LiftedTest, LiftedSplineSatisfiesEveryConstraintAndGivesItsObjective) {
   std::mt19937_64 rng(11);

@@ -138,22 +138,25 @@ std::vector<std::vector<double>> smooth_path(std::mt19937_64& rng, int points, i
   return out;
 }
 
-// The interior point (lifted, exact derivatives) against SLSQP (reduced, finite differences),
-// from the same start on the same problem, over random limits and weights: both keep every
-// limit, and on smooth paths (24 to 80 via points, 1 to 6 joints) the interior point's objective
-// is never worse than SLSQP's by more than 1e-6 relative (the "same optimum"). Measured
-// over 400 cases: the same in 382, better in 18 (by up to 97 %: SLSQP stalled), worse in none.
-// On random zigzags the problem has several local optima and either method may end in a worse
-// one: printed, not asserted (400 cases: the same in 370, better in 28, worse in 2, by 0.16 % at
-// most).
+// Both interior points (IPOPT on the lifted problem; the reduced one written here), exact
+// derivatives, against SLSQP (reduced, finite differences), from the same start on the same
+// problem, over random limits and weights: all keep every limit, and on smooth paths (24 to 80
+// via points, 1 to 6 joints) an interior point's objective is never worse than SLSQP's by more
+// than 1e-6 relative (the "same optimum"). Measured over 400 cases (IPOPT): the same in
+// 382, better in 18 (by up to 97 %: SLSQP stalled), worse in none; over 100 (the reduced one):
+// the same in 97, better in 3, worse in none (2.4e-8 above SLSQP at most). On random zigzags the
+// problem has several local optima and any method may end in a worse one: printed, not asserted
+// (400 cases, IPOPT: the same in 370, better in 28, worse in 2, by 0.16 % at most; 100 cases,
+// the reduced one: the same in 93, better in 7, worse in none).
 TEST(BSpline5OptimizerProperty, InteriorPointReachesSlsqpsOptimum) {
   std::mt19937_64 rng(testing::test_seed() + 17);
   std::uniform_real_distribution<double> unit(0, 1);
   // SLSQP takes ~0.5 s on an 80-point problem: 1 case in 2000 (5 per kind by default, 50 in CI)
   const int cases = std::max(5, testing::test_cases() / 2000);
   for (int zigzag = 0; zigzag < 2; ++zigzag) {
-    double worst = -1, best = 1;
-    int violations = 0, better = 0, same = 0, worse = 0;
+    // per interior point (IPOPT, reduced): the worst and best relative difference from SLSQP
+    double worst[2] = {-1, -1}, best[2] = {1, 1};
+    int violations = 0, better[2] = {0, 0}, same[2] = {0, 0}, worse[2] = {0, 0};
     for (int c = 0; c < cases; ++c) {
       SCOPED_TRACE("case " + std::to_string(c));
       const int points = 24 + static_cast<int>(57 * unit(rng)), joints = 1 + c % 6;
@@ -161,27 +164,34 @@ TEST(BSpline5OptimizerProperty, InteriorPointReachesSlsqpsOptimum) {
       std::vector<Limits> limits;
       for (int j = 0; j < joints; ++j) limits.push_back({0.5 + 2 * unit(rng), 1 + 10 * unit(rng), 5 + 50 * unit(rng)});
       const TimeJerkWeights w{1.0, std::pow(10.0, -6 + 5 * unit(rng))};
-      BSpline5OptimizerOptions ip, sq;
+      BSpline5OptimizerOptions ip, rd, sq;
       ip.method = BSpline5Method::interior_point;
+      rd.method = BSpline5Method::reduced_interior_point;
       sq.method = BSpline5Method::slsqp;
-      auto a = optimize_bspline5(via, limits, w, ip);
       auto b = optimize_bspline5(via, limits, w, sq);
-      ASSERT_TRUE(a) << a.error().message;
       ASSERT_TRUE(b) << b.error().message;
-      violations += count_violations(*a, limits) + count_violations(*b, limits);
-      const double rel = (a->objective - b->objective) / b->objective;
-      worst = std::max(worst, rel);
-      best = std::min(best, rel);
-      (rel < -1e-6 ? better : rel > 1e-6 ? worse : same) += 1;
-      if (!zigzag) {
-        EXPECT_LE(rel, 1e-6) << points << " points, " << joints << " joints: " << a->status << " " << a->objective
-                             << " against " << b->objective;
+      violations += count_violations(*b, limits);
+      for (int k = 0; k < 2; ++k) {
+        auto a = optimize_bspline5(via, limits, w, k == 0 ? ip : rd);
+        ASSERT_TRUE(a) << a.error().message;
+        violations += count_violations(*a, limits);
+        const double rel = (a->objective - b->objective) / b->objective;
+        worst[k] = std::max(worst[k], rel);
+        best[k] = std::min(best[k], rel);
+        (rel < -1e-6 ? better[k] : rel > 1e-6 ? worse[k] : same[k]) += 1;
+        if (!zigzag) {
+          EXPECT_LE(rel, 1e-6) << points << " points, " << joints << " joints: " << a->status << " " << a->objective
+                               << " against " << b->objective;
+        }
       }
     }
-    std::printf(
-        "%s paths, interior point against SLSQP over %d cases: %d better, %d the same (1e-6), %d worse; relative "
-        "difference from %.2e to %.2e\n",
-        zigzag ? "zigzag" : "smooth", cases, better, same, worse, best, worst);
+    for (int k = 0; k < 2; ++k) {
+      std::printf(
+          "%s paths, %s against SLSQP over %d cases: %d better, %d the same (1e-6), %d worse; relative "
+          "difference from %.2e to %.2e\n",
+          zigzag ? "zigzag" : "smooth", k == 0 ? "IPOPT" : "the reduced interior point", cases, better[k], same[k],
+          worse[k], best[k], worst[k]);
+    }
     EXPECT_EQ(violations, 0);
   }
 }

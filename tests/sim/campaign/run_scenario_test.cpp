@@ -434,26 +434,38 @@ TEST(RunScenarioTest, OmegaProfilesShareTheOptimumsTimes) {
 namespace trajsim::sim {
 namespace {
 
-// The bspline5 optimum of the shipped Omega (33 via points, 6 joints) by both methods: the
-// interior point (the default at 32 intervals) reaches SLSQP's objective (the issue asks 1e-6
-// relative; measured 2.8e-11, the interior point's lower) and its via times differ by 3.2e-6 s at most.
-TEST(RunScenarioTest, BothOptimizerMethodsReachTheOmegasOptimum) {
+// The bspline5 optimum of the shipped Omega (33 via points, 6 joints) by all three methods: the
+// reduced interior point (the default at 32 intervals) and IPOPT on the lifted problem reach
+// SLSQP's objective (the issue asks 1e-6 relative; measured: the interior points 2.8e-11 below
+// it and equal to 12 digits), and their via times differ from SLSQP's by 3.2e-6 s at most.
+TEST(RunScenarioTest, AllOptimizerMethodsReachTheOmegasOptimum) {
   const Scenario s = load_scenario(source_dir() + "/scenarios/omega_ur5.yaml").value();
   const Robot robot = Robot::load(s.robot).value();
   const auto limits = scenario_limits(s, robot);
   const planners::TimeJerkWeights w{s.profile.weight_time, s.profile.weight_jerk};
-  planners::BSpline5OptimizerOptions ip, sq;
+  planners::BSpline5OptimizerOptions automatic, ip, sq;
   ip.method = planners::BSpline5Method::interior_point;
   sq.method = planners::BSpline5Method::slsqp;
+  const auto r = planners::optimize_bspline5(s.cartesian->joints, limits, w, automatic).value();
   const auto a = planners::optimize_bspline5(s.cartesian->joints, limits, w, ip).value();
   const auto b = planners::optimize_bspline5(s.cartesian->joints, limits, w, sq).value();
-  std::printf("Omega optimum: interior point %.12f (%d iterations, %s), SLSQP %.12f (%d evaluations)\n", a.objective,
-              a.iterations, a.status.c_str(), b.objective, b.iterations);
+  std::printf(
+      "Omega optimum: reduced interior point %.12f (%d iterations, %s), IPOPT %.12f (%d iterations, %s), SLSQP "
+      "%.12f (%d evaluations)\n",
+      r.objective, r.iterations, r.status.c_str(), a.objective, a.iterations, a.status.c_str(), b.objective,
+      b.iterations);
+  EXPECT_NEAR(r.objective, b.objective, 1e-6 * b.objective);
   EXPECT_NEAR(a.objective, b.objective, 1e-6 * b.objective);
-  double worst = 0;
-  for (size_t i = 0; i < a.times.size(); ++i) worst = std::max(worst, std::abs(a.times[i] - b.times[i]));
-  std::printf("largest difference of the via times: %.2e s\n", worst);
-  EXPECT_LT(worst, 1e-4);
+  EXPECT_NEAR(r.objective, a.objective, 1e-7 * a.objective);
+  double worst_r = 0, worst_a = 0;
+  for (size_t i = 0; i < a.times.size(); ++i) {
+    worst_r = std::max(worst_r, std::abs(r.times[i] - b.times[i]));
+    worst_a = std::max(worst_a, std::abs(a.times[i] - b.times[i]));
+  }
+  std::printf("largest difference of the via times from SLSQP's: reduced %.2e s, IPOPT %.2e s\n", worst_r, worst_a);
+  EXPECT_LT(worst_r, 1e-4);
+  EXPECT_LT(worst_a, 1e-4);
+  EXPECT_EQ(r.status, "interior point: solved");
   EXPECT_EQ(a.status, "IPOPT: solved");
 }
 

@@ -8,14 +8,23 @@
 // (The paper this follows weights the time term by the joint count N as well;
 // that is W_T here times N.)
 //
-// Two methods (BSpline5Method), the same problem and the same start, which is the uniform
+// Three methods (BSpline5Method), the same problem and the same start, which is the uniform
 // time scaling of the lower bounds that just meets the tightest limit (exact for rest-to-rest
 // moves: a scaled spline's V, A, J scale by 1/s, 1/s^2, 1/s^3). Limits are tightened by 1e-7
-// relative inside both, so that a solver's own tolerance never shows as a violation; the first
+// relative inside all, so that a solver's own tolerance never shows as a violation; the first
 // and last control point of each derivative are the end conditions themselves (clamped knots),
 // checked once instead.
 //
-// Interior point (from kInteriorPointIntervals intervals on): IPOPT with MUMPS on the lifted
+// Reduced interior point (automatic from kInteriorPointIntervals to kReducedIntervals
+// intervals; the Omega's 32 among them): a primal-dual interior point written here, on the
+// intervals alone (planners/src/bspline5_reduced.hpp). Its gradient, constraint Jacobian and
+// Hessian are exact: the lifted problem's sparse derivatives (below) carried to the intervals by
+// the implicit function theorem and the second-order adjoint. Each iteration is one dense
+// n x n Cholesky; every trial point is a spline solve, so the iterates stay inside the limits.
+// 16 iterations on the resampled Omega's 33 points, 29 at 100 (bench/README.md). Should it not
+// converge, IPOPT on the lifted problem takes over, then SLSQP.
+//
+// Interior point (automatic from kReducedIntervals intervals on): IPOPT with MUMPS on the lifted
 // problem, where the control points are variables beside the intervals and the spline's
 // definition is a set of local equality constraints (planners/src/bspline5_lifted.hpp). Its
 // Jacobian and Hessian are exact (second-order dual numbers for the knots' rational functions)
@@ -23,14 +32,14 @@
 // points of the resampled Omega, 13 at 100 and 301; 42 at 901). Its result is re-solved as the spline itself and
 // checked like any other point; should IPOPT not converge, SLSQP takes over from the start.
 //
-// SLSQP (below that, and as the tests' independent reference): NLopt's sequential quadratic
-// programming (LD_SLSQP) on the intervals alone, with central finite-difference gradients (one
-// evaluation is one banded LU solve) and constraints (x / L)^2 - 1 <= 0, one per control
-// point; variables scaled by the start point and the objective by its start value. A dense
-// quasi-Newton method: its iterations grow with n and each costs O(n^3), which is why it wins
-// only on small problems. It is restarted from its result while that still improves the
-// objective (its quasi-Newton model can stall with finite-difference gradients), and the best
-// feasible point visited is returned.
+// SLSQP (below kInteriorPointIntervals, and as the tests' independent reference): NLopt's
+// sequential quadratic programming (LD_SLSQP) on the intervals alone, with central
+// finite-difference gradients (one evaluation is one banded LU solve) and constraints
+// (x / L)^2 - 1 <= 0, one per control point; variables scaled by the start point and the
+// objective by its start value. A dense quasi-Newton method: its iterations grow with n and each
+// costs O(n^3), which is why it wins only on small problems. It is restarted from its result
+// while that still improves the objective (its quasi-Newton model can stall with
+// finite-difference gradients), and the best feasible point visited is returned.
 #pragma once
 
 #include <string>
@@ -54,12 +63,19 @@ inline constexpr std::size_t kMaxOptimizedViaPoints = 1000;
 
 /// How optimize_bspline5 solves its problem.
 enum class BSpline5Method {
-  /// SLSQP below kInteriorPointIntervals intervals, the interior point from there: whichever is
-  /// faster at that size (bench/README.md, "The B-spline optimizer's growth").
+  /// SLSQP below kInteriorPointIntervals intervals, the reduced interior point below
+  /// kReducedIntervals, IPOPT on the lifted problem from there: whichever is fastest at that
+  /// size (bench/README.md, "The B-spline optimizer's growth").
   automatic,
   /// IPOPT on the lifted problem (the control points as variables, sparse exact derivatives;
   /// planners/src/bspline5_lifted.hpp): O(n) per iteration, iterations about flat in n.
   interior_point,
+  /// The primal-dual interior point written here, on the intervals alone, with the lifted
+  /// problem's exact derivatives carried over by the implicit function theorem
+  /// (planners/src/bspline5_reduced.hpp): a dense n x n Newton system, O(n^3) per iteration but
+  /// the cheapest below about 60 intervals; IPOPT on the lifted problem takes over should it
+  /// not converge.
+  reduced_interior_point,
   /// NLopt's SLSQP on the intervals alone with finite-difference gradients: O(n^3) per
   /// iteration, kept as the independent reference the tests compare against.
   slsqp,
@@ -70,6 +86,11 @@ enum class BSpline5Method {
 /// at 19, and 71.2 against 104 at 32 (measured before MUMPS's ordering was set to AMD, which
 /// brought 32 intervals to 60 ms).
 inline constexpr std::size_t kInteriorPointIntervals = 24;
+
+/// Below this many intervals (and from kInteriorPointIntervals), `automatic` uses the reduced
+/// interior point. Side by side on the resampled Omega (20 / 33 / 50 / 70 / 100 points): 9.8 /
+/// 17.3 / 53.1 / 129 / 312 ms, against IPOPT's 27.0 / 48.5 / 76.6 / 101 / 153 ms.
+inline constexpr std::size_t kReducedIntervals = 60;
 
 /// Settings of the optimizer.
 struct BSpline5OptimizerOptions {
