@@ -186,8 +186,9 @@ int LiftedNlp::y_index(int joint, int order, int i) const {
 
 namespace {
 
-// the coefficients c_r(h) of a row's terms, with their derivatives in the row's local intervals
-std::vector<Hyper> row_coefficients(int kind, int index, int n, const KnotWeights& coef, const double* h) {
+// the coefficients c_r(h) of a row's terms (5 for a via point, 3 for a definition, the rest unused),
+// with their derivatives in the row's local intervals
+std::array<Hyper, 5> row_coefficients(int kind, int index, int n, const KnotWeights& coef, const double* h) {
   if (kind == 0) {
     const int s = 6 + index;
     const LocalKnots<kLocal> u(coef, n, s, s - 4, s + 5, h);
@@ -290,7 +291,7 @@ std::array<SpanHyper, 9> gram(int s, int n, const KnotWeights& coef, const doubl
 
 struct LiftedNlp::Cache {
   std::vector<double> h;
-  std::vector<std::vector<Hyper>> rows;        // per structural row: its terms' coefficients
+  std::vector<std::array<Hyper, 5>> rows;      // per structural row: its terms' coefficients (5 or 3)
   std::vector<std::array<SpanHyper, 9>> gram;  // per span of spans_
   std::vector<std::vector<int>> span_local;
 };

@@ -26,6 +26,8 @@ struct ReducedNlp::State {
   Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
   bool analyzed = false;
   RowMatrix z;                  // dx/dh: identity on h, Y on the free y, zero on the fixed
+  Eigen::MatrixXd y;            // c_h, then Y (permuted), each joint's block of columns
+  RowMatrix b;                  // the Hessian's W_yy Z
   Eigen::VectorXd lifted_grad;  // grad_x F
   Eigen::VectorXd grad;         // grad f
 };
@@ -113,14 +115,10 @@ ReducedNlp::State& ReducedNlp::derivatives_at(const double* h) const {
   const Triplets jac = lifted_.jacobian(s.x.data());
   std::vector<Eigen::Triplet<double>> cy;
   cy.reserve(jac.row.size() / static_cast<size_t>(joints_));
-  Eigen::MatrixXd ch = Eigen::MatrixXd::Zero(block_, joints_ * n_);
   for (size_t t = 0; t < jac.row.size(); ++t) {
-    const int c = jac.col[t], r = jac.row[t] % block_, j = jac.row[t] / block_;
-    if (c < n_) {
-      ch(r, j * n_ + c) += jac.value[t];
-    } else if (j == 0 && free_of_[static_cast<size_t>(c)] >= 0) {
-      cy.emplace_back(r, free_of_[static_cast<size_t>(c)], jac.value[t]);
-    }
+    const int c = jac.col[t];
+    if (jac.row[t] < block_ && c >= n_ && free_of_[static_cast<size_t>(c)] >= 0)
+      cy.emplace_back(jac.row[t], free_of_[static_cast<size_t>(c)], jac.value[t]);
   }
   s.cy.resize(block_, block_);
   s.cy.setFromTriplets(cy.begin(), cy.end());
@@ -130,12 +128,26 @@ ReducedNlp::State& ReducedNlp::derivatives_at(const double* h) const {
   }
   s.lu.factorize(s.cy);
   if (s.lu.info() != Eigen::Success) throw std::runtime_error("ReducedNlp: the spline's lifted system is singular");
-  const Eigen::MatrixXd y = s.lu.solve(ch);
-  s.z = RowMatrix::Zero(nv, n_);
-  for (int i = 0; i < n_; ++i) s.z(i, i) = 1;
+  // Y = -c_y^{-1} c_h as SparseLU solves, P_r c_y P_c = L U, but with its row permutation applied
+  // while c_h is filled in and its column permutation while Y is read out (Eigen's solve applies
+  // both in place, column by column: 14 % of an iteration). The buffers are kept: above glibc's
+  // mmap threshold, fresh ones cost page faults.
+  const auto& pr = s.lu.rowsPermutation().indices();
+  const auto& pc = s.lu.colsPermutation().indices();
+  s.y.setZero(block_, joints_ * n_);
+  for (size_t t = 0; t < jac.row.size(); ++t) {
+    const int c = jac.col[t];
+    if (c < n_) s.y(pr[jac.row[t] % block_], jac.row[t] / block_ * n_ + c) += jac.value[t];
+  }
+  s.lu.matrixL().solveInPlace(s.y);
+  s.lu.matrixU().solveInPlace(s.y);
+  if (s.z.rows() != nv) {
+    s.z = RowMatrix::Zero(nv, n_);
+    for (int i = 0; i < n_; ++i) s.z(i, i) = 1;
+  }
   for (size_t k = 0; k < free_.size(); ++k) {
     const auto j = static_cast<Eigen::Index>(k) / block_, r = static_cast<Eigen::Index>(k) % block_;
-    s.z.row(free_[k]) = -y.block(r, j * n_, 1, n_);
+    s.z.row(free_[k]) = -s.y.block(pc[r], j * n_, 1, n_);
   }
   s.lifted_grad.resize(nv);
   lifted_.objective_gradient(s.x.data(), s.lifted_grad.data());
@@ -182,7 +194,8 @@ void ReducedNlp::hessian(const double* h, double sigma, const double* mu, double
   // Zᵀ W Z with Z = [I; Y], W from its lower triangle: W_hh + (W_hy Y + its transpose) +
   // Yᵀ W_yy Y, where W_yy is the jerk integral's (J control points only)
   Eigen::MatrixXd hess = Eigen::MatrixXd::Zero(n_, n_), a = Eigen::MatrixXd::Zero(n_, n_);
-  RowMatrix b = RowMatrix::Zero(nv, n_);
+  s.b.setZero(nv, n_);
+  RowMatrix& b = s.b;
   std::vector<char> in_b(static_cast<size_t>(nv), 0);
   for (size_t t = 0; t < w.size(); ++t) {
     const int r = hessian_pattern_.row[t], c = hessian_pattern_.col[t];
@@ -297,7 +310,7 @@ LiftedSolution interior_point(const LiftedProblem& p, const std::vector<double>&
   nlp.objective_gradient(h.data(), grad.data());
   double mu = std::clamp(kMuStart * grad.cwiseProduct(d).lpNorm<1>() / (2 * m + n), 1e-8, 0.1), delta_last = 0;
   Vec zu = mu * su.cwiseInverse(), zl = mu * sl.cwiseInverse(), zh = mu * sh.cwiseInverse();
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jac(m, n);
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jac(m, n), scaled_jac(m, n);
   std::vector<double> hess_lower(static_cast<size_t>(n * (n + 1) / 2));
   Eigen::MatrixXd hess(n, n);
   out.status = "max_iterations reached";
@@ -343,8 +356,13 @@ LiftedSolution interior_point(const LiftedProblem& p, const std::vector<double>&
       for (int c = 0; c <= r; ++c, ++k) hess(r, c) = hess(c, r) = hess_lower[static_cast<size_t>(k)] * d[r] * d[c];
     }
     const Vec sigma = zu.cwiseQuotient(su) + zl.cwiseQuotient(sl);
-    Eigen::MatrixXd kkt = hess + jac.transpose() * sigma.asDiagonal() * jac;
+    // H + Jᵀ Σ J: a rank update of the lower triangle from the rows of Σ^½ J (kept: a fresh
+    // m x n temporary each iteration costs page faults)
+    scaled_jac = sigma.cwiseSqrt().asDiagonal() * jac;
+    Eigen::MatrixXd kkt = hess;
+    kkt.selfadjointView<Eigen::Lower>().rankUpdate(scaled_jac.transpose());
     kkt.diagonal() += zh.cwiseQuotient(sh);
+    kkt.triangularView<Eigen::StrictlyUpper>() = kkt.transpose();
     const Vec rhs = -(grad + jac.transpose() * (mu * su.cwiseInverse() - mu * sl.cwiseInverse()) -
                       mu * sh.cwiseInverse());
     Eigen::LLT<Eigen::MatrixXd> llt(kkt);
