@@ -141,13 +141,14 @@ std::vector<std::vector<double>> smooth_path(std::mt19937_64& rng, int points, i
 // Both interior points (IPOPT on the lifted problem; the reduced one written here), exact
 // derivatives, against SLSQP (reduced, finite differences), from the same start on the same
 // problem, over random limits and weights: all keep every limit, and on smooth paths (24 to 80
-// via points, 1 to 6 joints) an interior point's objective is never worse than SLSQP's by more
-// than 1e-6 relative (the issue's "same optimum"). Measured over 400 cases (IPOPT): the same in
-// 382, better in 18 (by up to 97 %: SLSQP stalled), worse in none; over 100 (the reduced one):
-// the same in 97, better in 3, worse in none (2.4e-8 above SLSQP at most). On random zigzags the
-// problem has several local optima and any method may end in a worse one: printed, not asserted
-// (400 cases, IPOPT: the same in 370, better in 28, worse in 2, by 0.16 % at most; 100 cases,
-// the reduced one: the same in 93, better in 7, worse in none).
+// via points, 1 to 6 joints; the reduced method below 61, where it is the default) an interior
+// point's objective is never worse than SLSQP's by more than 1e-6 relative (the issue's "same
+// optimum"). Measured over 400 cases (IPOPT): the same in 382, better in 18 (by up to 97 %:
+// SLSQP stalled), worse in none; over 100 (the reduced method, 24 to 80 points): the same in 97,
+// better in 3, worse in none (2.4e-8 above SLSQP at most). On random zigzags the problem has
+// several local optima and any method may end in a worse one: printed, not asserted (400 cases,
+// IPOPT: the same in 370, better in 28, worse in 2, by 0.16 % at most; 100 cases, the reduced
+// method: the same in 93, better in 7, worse in none).
 TEST(BSpline5OptimizerProperty, InteriorPointReachesSlsqpsOptimum) {
   std::mt19937_64 rng(testing::test_seed() + 17);
   std::uniform_real_distribution<double> unit(0, 1);
@@ -156,7 +157,7 @@ TEST(BSpline5OptimizerProperty, InteriorPointReachesSlsqpsOptimum) {
   for (int zigzag = 0; zigzag < 2; ++zigzag) {
     // per interior point (IPOPT, reduced): the worst and best relative difference from SLSQP
     double worst[2] = {-1, -1}, best[2] = {1, 1};
-    int violations = 0, better[2] = {0, 0}, same[2] = {0, 0}, worse[2] = {0, 0};
+    int violations = 0, better[2] = {0, 0}, same[2] = {0, 0}, worse[2] = {0, 0}, compared[2] = {0, 0};
     for (int c = 0; c < cases; ++c) {
       SCOPED_TRACE("case " + std::to_string(c));
       const int points = 24 + static_cast<int>(57 * unit(rng)), joints = 1 + c % 6;
@@ -172,6 +173,9 @@ TEST(BSpline5OptimizerProperty, InteriorPointReachesSlsqpsOptimum) {
       ASSERT_TRUE(b) << b.error().message;
       violations += count_violations(*b, limits);
       for (int k = 0; k < 2; ++k) {
+        // the reduced method where automatic uses it (its dense algebra grows as n^3 beyond)
+        if (k == 1 && static_cast<std::size_t>(points - 1) >= kReducedIntervals) continue;
+        ++compared[k];
         auto a = optimize_bspline5(via, limits, w, k == 0 ? ip : rd);
         ASSERT_TRUE(a) << a.error().message;
         violations += count_violations(*a, limits);
@@ -189,8 +193,8 @@ TEST(BSpline5OptimizerProperty, InteriorPointReachesSlsqpsOptimum) {
       std::printf(
           "%s paths, %s against SLSQP over %d cases: %d better, %d the same (1e-6), %d worse; relative "
           "difference from %.2e to %.2e\n",
-          zigzag ? "zigzag" : "smooth", k == 0 ? "IPOPT" : "the reduced interior point", cases, better[k], same[k],
-          worse[k], best[k], worst[k]);
+          zigzag ? "zigzag" : "smooth", k == 0 ? "IPOPT" : "the reduced interior point", compared[k], better[k],
+          same[k], worse[k], best[k], worst[k]);
     }
     EXPECT_EQ(violations, 0);
   }
