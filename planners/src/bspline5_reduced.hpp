@@ -18,11 +18,11 @@
 //   Hess (σ f + Σ μ_k y_k) = Zᵀ Hess_x(σ F + λᵀ c) Z,   Z = [I; Y],
 //   c_yᵀ λ = -(σ F_y + μ)                        (the adjoint: one transposed solve)
 //
-// (the second-order adjoint: the Lagrangian's curvature along the constraint manifold). The cost
-// of an iteration is O(n^2) for Y and O(n^3) for IPOPT's dense Newton system, against O(n) for
-// the lifted problem, but the constant is far smaller: at the Omega's 33 points the whole solve
-// is several times faster than the lifted one (bench/README.md), so optimize_bspline5 uses it
-// below kReducedIntervals.
+// (the second-order adjoint: the Lagrangian's curvature along the constraint manifold; every
+// joint's block of c_y is the same matrix, so one LU serves all). An iteration costs O(n^2) for
+// Y and Zᵀ W Z and O(n^3) for the dense Newton system, against O(n) for IPOPT on the lifted
+// problem, but its constant is far smaller: at the Omega's 33 points the whole solve is 3x
+// faster than IPOPT's (bench/README.md), so optimize_bspline5 uses it below kReducedIntervals.
 #pragma once
 
 #include <Eigen/Core>
