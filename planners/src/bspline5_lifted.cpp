@@ -606,8 +606,7 @@ const char* status_name(Ipopt::ApplicationReturnStatus s) {
 // MUMPS as IPOPT 3.11 drives it keeps global state: one solve at a time in the process
 std::mutex ipopt_mutex;
 
-}  // namespace
-
+// IPOPT on a problem: how it ended (status, solved, iterations; h is left to the caller)
 LiftedSolution run_ipopt(Ipopt::TNLP* problem, double tolerance, int max_iterations) {
   Ipopt::SmartPtr<Ipopt::TNLP> tnlp = problem;  // the caller's SmartPtr keeps it alive
   std::lock_guard<std::mutex> lock(ipopt_mutex);
@@ -636,6 +635,8 @@ LiftedSolution run_ipopt(Ipopt::TNLP* problem, double tolerance, int max_iterati
   if (Ipopt::IsValid(app->Statistics())) out.iterations = app->Statistics()->IterationCount();
   return out;
 }
+
+}  // namespace
 
 LiftedSolution solve_lifted(const LiftedProblem& p, const std::vector<double>& h_start, double tolerance,
                             int max_iterations) {

@@ -36,10 +36,6 @@
 
 #include "trajsim/planners/bspline5_optimizer.hpp"
 
-namespace Ipopt {
-class TNLP;
-}
-
 namespace trajsim::planners::detail {
 
 /// The data of one problem: via points (n + 1) x joints; end derivatives 3 x joints (rows v, a,
@@ -125,21 +121,16 @@ class LiftedNlp {
   int y_index(int joint, int order, int i) const;
 };
 
-/// The outcome of the interior-point solve.
+/// The outcome of an interior-point solve (IPOPT's here, or the reduced one's).
 struct LiftedSolution {
   std::vector<double> h;  //!< the intervals found
-  int iterations = 0;     //!< IPOPT iterations
-  std::string status;     //!< how IPOPT stopped
-  bool solved = false;    //!< IPOPT reports an optimum (to its tolerance)
+  int iterations = 0;     //!< the solver's iterations
+  std::string status;     //!< how it stopped
+  bool solved = false;    //!< it reports an optimum (to its tolerance)
 };
 
 /// IPOPT (MUMPS, exact Hessian) on the lifted problem from intervals h_start.
 LiftedSolution solve_lifted(const LiftedProblem& p, const std::vector<double>& h_start, double tolerance,
                             int max_iterations);
-
-/// How an IPOPT run ended: status, solved, iterations (h is left to the caller).
-/// One run at a time in the process (MUMPS as IPOPT 3.11 drives it keeps global state); the
-/// options are the ones both formulations share (user scaling, adaptive barrier, AMD ordering).
-LiftedSolution run_ipopt(Ipopt::TNLP* problem, double tolerance, int max_iterations);
 
 }  // namespace trajsim::planners::detail

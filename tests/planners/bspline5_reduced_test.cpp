@@ -133,10 +133,10 @@ bool feasible_start(const ReducedNlp& nlp, std::vector<double>& h) {
   return false;
 }
 
-// 30 random problems, 3 to 45 intervals and 1 to 6 joints, from and to rest or not, with and
-// without the jerk term: the interior point solves every one, keeps every limit, and its
-// objective is IPOPT's to 1e-6 relative (measured: at most 1.6e-8 above it; once, where IPOPT
-// ran out of iterations, 84 % below)
+// 30 random problems (29 of them feasible by a uniform scaling), 3 to 45 intervals and 1 to 6
+// joints, from and to rest or not, with and without the jerk term: the interior point solves
+// every one, keeps every limit, and its objective is IPOPT's to 1e-6 relative (measured: at most
+// 1.8e-8 above it; 727 iterations in all, IPOPT's 1,236)
 TEST(BSpline5ReducedTest, InteriorPointReachesIpoptsOptimum) {
   std::mt19937_64 rng(1);
   int solved = 0, tried = 0, iterations = 0, ipopt_iterations = 0;
@@ -173,6 +173,28 @@ TEST(BSpline5ReducedTest, InteriorPointReachesIpoptsOptimum) {
       "at most %.2e relative above IPOPT's\n",
       solved, tried, iterations, ipopt_iterations, worst);
   EXPECT_GE(tried, 25);
+}
+
+// stopped early, the interior point says so and returns its last iterate, which is strictly
+// inside every limit (the optimizer then hands the problem to IPOPT)
+TEST(BSpline5ReducedTest, StoppedEarlyItReturnsAnInteriorPoint) {
+  std::mt19937_64 rng(3);
+  const double scale[3] = {0.1, 0.3, 2};
+  const LiftedProblem p = random_problem(rng, 20, 3, true, 1e-3, 0.3, scale);
+  const ReducedNlp nlp(p);
+  std::vector<double> h(20, 0.3);
+  ASSERT_TRUE(feasible_start(nlp, h));
+  const LiftedSolution r = solve_reduced(p, h, 1e-9, 3);
+  EXPECT_FALSE(r.solved);
+  EXPECT_EQ(r.status, "max_iterations reached");
+  EXPECT_EQ(r.iterations, 3);
+  std::vector<double> lo, hi, g(static_cast<size_t>(nlp.constraints()));
+  nlp.constraint_bounds(lo, hi);
+  nlp.constraint_values(r.h.data(), g.data());
+  for (size_t k = 0; k < g.size(); ++k) {
+    EXPECT_LT(g[k], hi[k]);
+    EXPECT_GT(g[k], lo[k]);
+  }
 }
 
 // without limits only the intervals' lower bounds remain: the optimum is where the time term and

@@ -88,8 +88,8 @@ enum class BSpline5Method {
 inline constexpr std::size_t kInteriorPointIntervals = 24;
 
 /// Below this many intervals (and from kInteriorPointIntervals), `automatic` uses the reduced
-/// interior point. Side by side on the resampled Omega (20 / 33 / 50 / 70 / 100 points): 9.8 /
-/// 17.3 / 53.1 / 129 / 312 ms, against IPOPT's 27.0 / 48.5 / 76.6 / 101 / 153 ms.
+/// interior point. Side by side on the resampled Omega (20 / 33 / 50 / 70 / 100 points): 9.08 /
+/// 16.5 / 42.6 / 81.1 / 217 ms, against IPOPT's 30.1 / 49.6 / 80.5 / 93.8 / 156 ms.
 inline constexpr std::size_t kReducedIntervals = 60;
 
 /// Settings of the optimizer.
