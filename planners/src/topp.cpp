@@ -91,6 +91,23 @@ bool bound_x(double g, double r, double scale, double& lo, double& hi) {
   return true;
 }
 
+// each row scaled by a power of two (exact) so that max(|alpha|, |gamma|) lies in [1, 2): the
+// products alpha_p gamma_n of the elimination below then neither underflow nor overflow where
+// the rows' own magnitudes would make them (q' = 2e-109 and q'' = 4e-215 on a path 4e107 long
+// multiply to a denormal, and the controllable set's bound came out 0.94 % too high). Where
+// nothing under- or overflows the projection's bounds are the same to the bit: every product
+// and difference is scaled by the same power of two, and the bounds are their ratios.
+void normalize(std::vector<HalfPlane>& rows) {
+  for (HalfPlane& r : rows) {
+    const double m = std::max(std::abs(r.alpha), std::abs(r.gamma));
+    if (!(m > 0) || !std::isfinite(m)) continue;
+    const int e = std::ilogb(m);
+    r.alpha = std::scalbn(r.alpha, -e);
+    r.gamma = std::scalbn(r.gamma, -e);
+    r.beta = std::scalbn(r.beta, -e);
+  }
+}
+
 // the projection on x of the polygon {(u, x): rows}, intersected with [lo, hi] (in, out);
 // false when empty
 bool project_on_x(const std::vector<HalfPlane>& rows, double& lo, double& hi) {
@@ -332,6 +349,7 @@ Result<ToppPlan> plan_topp(const JointTrajectory& path, const ToppLimits& limits
     stage.push_back({two_delta, 1.0, plan.upper[i + 1]});
     stage.push_back({-two_delta, -1.0, -plan.lower[i + 1]});
     double lo = 0, hi = points[i].xmax;
+    normalize(stage);
     if (!project_on_x(stage, lo, hi)) {
       return Error{"no motion along the path at " + at_s(plan.s[i]) +
                    " can reach the end within the limits (the controllable set is empty)"};

@@ -297,6 +297,42 @@ TEST(ToppProperty, RescaledAndReversedPathsTakeTheSameTime) {
   }
 }
 
+// The rescaling symmetry at an extreme scale (a case the fuzzer found): a two-point spline
+// over 3.9e107 s, so q' ~ 2e-109 and q'' ~ 4e-215, whose product in the elimination of u is a
+// denormal. Its twin is the same polynomial in s / L over [0, 1] (coefficients c_k L^k, the
+// product taken factor by factor: L^3 overflows) and must take the same time (sd scales by L,
+// the time not at all). (A spline through the same points over 1 s is not the twin: the
+// stretched spline's cubic coefficient, -3.5e-323, is a denormal with a few bits.) On the grid
+// the joint keeps amax, to 1e-6 relative as the fuzzer asserts. Before the rows were scaled
+// (normalize in topp.cpp) the controllable set's bound at one grid point came out 0.94 % too
+// high: 32.81 against the limit 32.50 there, and the plan took 0.37643 s against the twin's
+// 0.37536 (measured with the scaling taken out).
+TEST(ToppProperty, APathStretchedTo1e107KeepsItsLimitsAndItsTime) {
+  const double L = 3.9025312388118435e+107, limit = 32.501960784313724;
+  const ToppLimits lim{{limit}, {limit}, {}};
+  const auto path = plan_cubic_spline(ViaPoints{{0.0, L}, {{32.501961350440979}, {33.466804534313724}}}).value();
+  ASSERT_EQ(path.axis(0).segments().size(), 1u);
+  Segment unit = path.axis(0).segments()[0];
+  unit.duration = 1;
+  for (std::size_t k = 0; k < unit.c.size(); ++k)
+    for (std::size_t m = 0; m < k; ++m) unit.c[k] *= L;
+  const JointTrajectory twin({Profile({unit})});
+  const ToppOptions opt{66, ToppDiscretization::interpolation, nullptr};
+  const auto stretched = plan_topp(path, lim, opt), unscaled = plan_topp(twin, lim, opt);
+  ASSERT_TRUE(stretched) << stretched.error().message;
+  ASSERT_TRUE(unscaled) << unscaled.error().message;
+  const double T = unscaled->trajectory.duration();
+  EXPECT_NEAR(stretched->trajectory.duration(), T, 1e-9 * T);
+  const ToppPlan& p = *stretched;
+  for (std::size_t i = 0; i + 1 < p.x.size(); ++i) {
+    for (std::size_t side = 0; side < 2; ++side) {
+      const State st = path.at(p.s[i + side])[0];
+      const double a = std::abs(st.v * p.u[i] + st.a * p.x[i + side]);
+      EXPECT_LE(a, limit * (1 + 1e-6)) << "grid point " << i + side;
+    }
+  }
+}
+
 TEST(ToppErrors, NameTheFieldAndTheValue) {
   const auto path = straight({0.0, 0.0}, {1.0, 1.0}, 1.0);
   auto e = [&](const ToppLimits& l, ToppOptions o = {}) {
