@@ -47,6 +47,9 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // the shortest path segment, relative to the path's length, a plan takes
 constexpr double kShortestSegment = 1e-12;
+// the least path speed across an interval, relative to the fastest its controllable sets allow
+// there, that is not a stop (see the forward pass)
+constexpr double kRestSpeed = 1e-6;
 // the largest position magnitude a path may have (the point-to-point planners' range)
 constexpr double kLargestPosition = 1e15;
 
@@ -80,36 +83,28 @@ void add_pair(std::vector<HalfPlane>& rows, double alpha, double gamma, double v
 }
 
 // bound x by g x <= r into [lo, hi]; false when no x satisfies it
-bool bound_x(double g, double r, double scale, double& lo, double& hi) {
+bool bound_x(long double g, long double r, long double scale, double& lo, double& hi) {
   if (g > 0) {
-    hi = std::min(hi, r / g);
+    hi = std::min(hi, static_cast<double>(r / g));
   } else if (g < 0) {
-    lo = std::max(lo, r / g);
-  } else if (r < -1e-12 * scale) {
+    lo = std::max(lo, static_cast<double>(r / g));
+  } else if (r < -1e-12L * scale) {
     return false;
   }
   return true;
 }
 
-// each row scaled by a power of two (exact) so that max(|alpha|, |gamma|) lies in [1, 2): the
-// products alpha_p gamma_n of the elimination below then neither underflow nor overflow where
-// the rows' own magnitudes would make them (q' = 2e-109 and q'' = 4e-215 on a path 4e107 long
-// multiply to a denormal, and the controllable set's bound came out 0.94 % too high). Where
-// nothing under- or overflows the projection's bounds are the same to the bit: every product
-// and difference is scaled by the same power of two, and the bounds are their ratios.
-void normalize(std::vector<HalfPlane>& rows) {
-  for (HalfPlane& r : rows) {
-    const double m = std::max(std::abs(r.alpha), std::abs(r.gamma));
-    if (!(m > 0) || !std::isfinite(m)) continue;
-    const int e = std::ilogb(m);
-    r.alpha = std::scalbn(r.alpha, -e);
-    r.gamma = std::scalbn(r.gamma, -e);
-    r.beta = std::scalbn(r.beta, -e);
-  }
-}
-
 // the projection on x of the polygon {(u, x): rows}, intersected with [lo, hi] (in, out);
-// false when empty
+// false when empty. The pairs' products are taken in long double: its exponent range holds the
+// product of any two doubles, where a double's underflows for rows of very different scales
+// (a fuzzer case: q' = 2e-109 and q'' = 4e-215 on a path 4e107 long multiply to a denormal, and
+// the controllable set's bound came out 0.94 % too high). Scaling each row by a power of two
+// instead only moves the underflow to other products (the next fuzzer case, tests/planners/
+// topp_test.cpp). On x86-64 long double has a 64-bit mantissa; the bounds then differ from
+// the double products' in their last bits (durations of 2,983 random plans: 338 differ by
+// more than 1e-12 relative, 92 by more than 1e-9, two degenerate ones with near-zero path
+// speed by 29 % and 73 %), at no cost measured (a 6-joint plan on 1000 intervals: 1.38-1.50
+// ms either way).
 bool project_on_x(const std::vector<HalfPlane>& rows, double& lo, double& hi) {
   for (const HalfPlane& p : rows) {
     if (p.alpha == 0) {
@@ -117,11 +112,12 @@ bool project_on_x(const std::vector<HalfPlane>& rows, double& lo, double& hi) {
       continue;
     }
     if (p.alpha < 0) continue;
+    const long double pa = p.alpha, pg = p.gamma, pb = p.beta;
     for (const HalfPlane& n : rows) {
       if (!(n.alpha < 0)) continue;
-      const double g = p.alpha * n.gamma - n.alpha * p.gamma;
-      const double r = p.alpha * n.beta - n.alpha * p.beta;
-      if (!bound_x(g, r, std::abs(p.alpha * n.beta) + std::abs(n.alpha * p.beta), lo, hi)) return false;
+      const long double g = pa * n.gamma - n.alpha * pg;
+      const long double r = pa * n.beta - n.alpha * pb;
+      if (!bound_x(g, r, std::abs(pa * n.beta) + std::abs(n.alpha * pb), lo, hi)) return false;
     }
   }
   if (lo > hi) {
@@ -349,7 +345,6 @@ Result<ToppPlan> plan_topp(const JointTrajectory& path, const ToppLimits& limits
     stage.push_back({two_delta, 1.0, plan.upper[i + 1]});
     stage.push_back({-two_delta, -1.0, -plan.lower[i + 1]});
     double lo = 0, hi = points[i].xmax;
-    normalize(stage);
     if (!project_on_x(stage, lo, hi)) {
       return Error{"no motion along the path at " + at_s(plan.s[i]) +
                    " can reach the end within the limits (the controllable set is empty)"};
@@ -378,8 +373,19 @@ Result<ToppPlan> plan_topp(const JointTrajectory& path, const ToppLimits& limits
     const double next = std::clamp(x + two_delta * u, plan.lower[i + 1], plan.upper[i + 1]);
     plan.x[i + 1] = i + 1 == N ? 0.0 : next;
     plan.u[i] = (plan.x[i + 1] - x) / two_delta;
+    // At rest (or all but: the rounding of a stop) at both ends, the interval's constant u
+    // cannot move along it: the motion stops at a grid point and would have to start and stop
+    // again within one interval. The scheme cannot draw that (its time, 2 Delta / speed, is
+    // infinite, or ~1e8 s from a residue of 1e-19), a finer grid can. "All but" is relative
+    // to the fastest the controllable sets allow there.
     const double speed = std::sqrt(x) + std::sqrt(plan.x[i + 1]);
-    if (!(speed > 0)) return Error{"the path speed is zero from " + at_s(plan.s[i]) + " to " + at_s(plan.s[i + 1])};
+    const double fastest = std::sqrt(plan.upper[i]) + std::sqrt(plan.upper[i + 1]);
+    if (!(speed > kRestSpeed * fastest) || !(speed > 0)) {
+      return Error{"the path speed is zero from " + at_s(plan.s[i]) + " to " + at_s(plan.s[i + 1]) +
+                   ": the motion stops at a grid point and cannot go on within one interval (give more grid "
+                   "intervals; " +
+                   std::to_string(N) + " now)"};
+    }
     plan.t[i + 1] = plan.t[i] + two_delta / speed;
   }
 

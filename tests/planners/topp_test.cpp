@@ -303,10 +303,10 @@ TEST(ToppProperty, RescaledAndReversedPathsTakeTheSameTime) {
 // product taken factor by factor: L^3 overflows) and must take the same time (sd scales by L,
 // the time not at all). (A spline through the same points over 1 s is not the twin: the
 // stretched spline's cubic coefficient, -3.5e-323, is a denormal with a few bits.) On the grid
-// the joint keeps amax, to 1e-6 relative as the fuzzer asserts. Before the rows were scaled
-// (normalize in topp.cpp) the controllable set's bound at one grid point came out 0.94 % too
-// high: 32.81 against the limit 32.50 there, and the plan took 0.37643 s against the twin's
-// 0.37536 (measured with the scaling taken out).
+// the joint keeps amax, to 1e-6 relative as the fuzzer asserts. With the elimination's
+// products in double (before project_on_x took them in long double) the controllable set's
+// bound at one grid point came out 0.94 % too high: 32.81 against the limit 32.50 there, and
+// the plan took 0.37643 s against the twin's 0.37536.
 TEST(ToppProperty, APathStretchedTo1e107KeepsItsLimitsAndItsTime) {
   const double L = 3.9025312388118435e+107, limit = 32.501960784313724;
   const ToppLimits lim{{limit}, {limit}, {}};
@@ -331,6 +331,56 @@ TEST(ToppProperty, APathStretchedTo1e107KeepsItsLimitsAndItsTime) {
       EXPECT_LE(a, limit * (1 + 1e-6)) << "grid point " << i + side;
     }
   }
+}
+
+// The case the fuzzer found next, against a first fix that scaled every row to
+// max(|alpha|, |gamma|) = 1 and kept double: a spline over 2.2e-106 s between 3.6e-11 and a
+// denormal, so q' ~ -1.6e94, q'' ~ 4.4e201, against amax 4.6e-13 (collocation, 63 intervals).
+// Scaled, an acceleration row's beta is 1e-214 and a stage row's alpha 7e-108: their product,
+// 7e-322, is a denormal of two digits; the bound came out 0.02 % too high and the plan exceeded
+// amax at 21 grid points (measured with that fix; the unscaled double products pass this case).
+// At each grid point the acceleration must stay within amax to 1e-6 relative (the fuzzer's
+// tolerance).
+TEST(ToppProperty, RowsOfVeryDifferentScalesKeepTheLimits) {
+  const double amax = 4.6154627022017485e-13;
+  const ToppLimits lim{{0.078125}, {amax}, {}};
+  const auto path = plan_cubic_spline(ViaPoints{{0.0, 2.1800754349910563e-106},
+                                                {{3.6379788070594923e-11}, {3.2379086165851934e-319}}})
+                        .value();
+  const auto plan = plan_topp(path, lim, {63, ToppDiscretization::collocation, nullptr});
+  ASSERT_TRUE(plan) << plan.error().message;
+  const ToppPlan& p = *plan;
+  for (std::size_t i = 0; i + 1 < p.x.size(); ++i) {
+    const State st = path.at(p.s[i])[0];
+    EXPECT_LE(std::abs(st.v * p.u[i] + st.a * p.x[i]), amax * (1 + 1e-6)) << "grid point " << i;
+  }
+}
+
+// A stop at a grid point: on this path (one of 3,000 random ones, generated here) the greedy
+// forward pass comes to rest at the last grid point but one, to a residue of 1e-19, and the last
+// interval cannot move on at constant u. Before the stop was detected the plan took 4.2e8 s (the
+// residue's 2 Delta / sqrt(x)); now it is an error that asks for a finer grid, and the finer grid
+// gives a plan: 77.8 s on 200 intervals, 73.9 s on 1000 (the time falls as the grid's
+// stops at grid points become the continuous motion's slowing down; asserted: 60-100 s).
+TEST(ToppErrors, AStopAtAGridPointAsksForAFinerGrid) {
+  const ViaPoints via{{0, 0.11691878476701435, 2.1521318678379027, 2.3058198056973938, 2.4268298353490363},
+                      {{0.0056328166213313654, -0.017165765151468955},
+                       {4.970238839660567, -0.0069248341108753804},
+                       {0.0042408023714448177, -0.0064396766967469059},
+                       {-0.002702327120539986, 12.162584107189254},
+                       {2.1029219367556498, -0.68291383427922636}}};
+  const ToppLimits lim{{2.0016400401830903, 3.8401249330492715}, {0.10165778410554353, 71.702097783715104}, {}};
+  const auto path = plan_cubic_spline(via).value();
+  const auto coarse = plan_topp(path, lim, {35, ToppDiscretization::collocation, nullptr});
+  ASSERT_FALSE(coarse) << "took " << coarse->trajectory.duration() << " s";
+  EXPECT_NE(coarse.error().message.find("the path speed is zero from s = 2.357"), std::string::npos)
+      << coarse.error().message;
+  EXPECT_NE(coarse.error().message.find("give more grid intervals; 35 now"), std::string::npos)
+      << coarse.error().message;
+  const auto fine = plan_topp(path, lim, {200, ToppDiscretization::collocation, nullptr});
+  ASSERT_TRUE(fine) << fine.error().message;
+  EXPECT_GT(fine->trajectory.duration(), 60);
+  EXPECT_LT(fine->trajectory.duration(), 100);
 }
 
 TEST(ToppErrors, NameTheFieldAndTheValue) {
