@@ -1,6 +1,7 @@
 #include "trajsim/render/fxaa.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -19,16 +20,20 @@ void fxaa(const std::uint8_t* in, std::uint8_t* out, int width, int height, cons
   if (in == out) throw std::invalid_argument("fxaa: the output must not be the input");
   const std::size_t w = static_cast<std::size_t>(width);
   // luma of every pixel, in [0, 1], with a border of one pixel repeating the edge pixels (the
-  // 3 x 3 neighbourhood without bounds checks)
+  // 3 x 3 neighbourhood without bounds checks). In two passes over a row so that the second
+  // vectorizes: the weighted sums (integers; the RGB triples' stride of 3 bytes keeps this one
+  // scalar), then their scaling, in double as it always was (the same bits).
   const std::size_t pw = w + 2;
   thread_local std::vector<float> padded;  // kept: a frame's 3.7 MB are not mapped anew each time
+  thread_local std::vector<std::int32_t> sums;
   padded.resize(pw * (height + 2));
+  sums.resize(w);
   for (int y = 0; y < height; ++y) {
     float* row = padded.data() + (y + 1) * pw + 1;
     const std::uint8_t* p = in + 3 * w * y;
-    for (std::size_t x = 0; x < w; ++x, p += 3) {
-      row[x] = static_cast<float>((299 * p[0] + 587 * p[1] + 114 * p[2]) * (1.0 / 255000.0));
-    }
+    std::int32_t* sum = sums.data();
+    for (std::size_t x = 0; x < w; ++x, p += 3) sum[x] = 299 * p[0] + 587 * p[1] + 114 * p[2];
+    for (std::size_t x = 0; x < w; ++x) row[x] = static_cast<float>(sum[x] * (1.0 / 255000.0));
     row[-1] = row[0];
     row[w] = row[w - 1];
   }
@@ -43,24 +48,40 @@ void fxaa(const std::uint8_t* in, std::uint8_t* out, int width, int height, cons
   const float contrast = static_cast<float>(o.contrast), min_contrast = static_cast<float>(o.min_contrast);
   const float subpixel = static_cast<float>(o.subpixel);
 
-  // every pixel as it is; then those on an edge, found a row at a time (a loop the compiler
-  // vectorizes: most pixels are on none)
+  // every pixel as it is; then those on an edge, found a row at a time: most pixels are on none
   const auto out_row = [&](int y) { return out + 3 * w * static_cast<std::size_t>(flip ? height - 1 - y : y); };
   for (int y = 0; y < height; ++y) std::copy_n(in + 3 * w * y, 3 * w, out_row(y));
-  thread_local std::vector<std::uint8_t> on_edge;
-  on_edge.resize(w);
+  // the edge test as a loop GCC vectorizes: plain comparisons (a branch-free select each, the
+  // same values as std::max and std::min, which it did not vectorize), a 0 or 1 per pixel in
+  // floats. With the luma's scaling vectorized too, a 1280x720 frame of the Omega's look took
+  // 1.77 ms against 3.75 (render_bench BM_Fxaa, medians of 5, one after the other), its output
+  // the same bits (six frames, with and without the flip).
+  thread_local std::vector<float> on_edge;
+  on_edge.resize(w + 8);  // + 8: the scan below reads whole groups of 8
+  std::fill(on_edge.begin() + static_cast<std::ptrdiff_t>(w), on_edge.end(), 0.0f);
   for (int y = 0; y < height; ++y) {
     const float* up = padded.data() + y * pw + 1;  // row y - 1
     const float* mid = up + pw;
     const float* down = mid + pw;
+    float* edge = on_edge.data();
     for (std::size_t x = 0; x < w; ++x) {
       const float m = mid[x], n = up[x], s = down[x], wl = mid[x - 1], e = mid[x + 1];
-      const float hi = std::max(std::max(std::max(m, n), std::max(s, wl)), e);
-      const float lo = std::min(std::min(std::min(m, n), std::min(s, wl)), e);
-      on_edge[x] = hi - lo >= std::max(min_contrast, hi * contrast);
+      const float hi1 = m < n ? n : m, hi2 = s < wl ? wl : s, hi3 = hi1 < hi2 ? hi2 : hi1, hi = hi3 < e ? e : hi3;
+      const float lo1 = n < m ? n : m, lo2 = wl < s ? wl : s, lo3 = lo2 < lo1 ? lo2 : lo1, lo = e < lo3 ? e : lo3;
+      const float scaled = hi * contrast, least = min_contrast < scaled ? scaled : min_contrast;
+      edge[x] = hi - lo >= least ? 1.0f : 0.0f;
     }
     for (int x = 0; x < width; ++x) {
-      if (!on_edge[x]) continue;
+      // most pixels are on no edge: skip groups of 8 of them at once
+      if ((x & 7) == 0) {
+        float any = 0;
+        for (int k = 0; k < 8; ++k) any += edge[x + k];
+        if (any == 0) {
+          x += 7;
+          continue;
+        }
+      }
+      if (edge[x] == 0) continue;
       const std::size_t i = static_cast<std::size_t>(y) * w + x;
       std::uint8_t* dst = out_row(y) + 3 * x;
       const std::uint8_t* src = in + 3 * i;
