@@ -3,16 +3,20 @@
 #include <fcntl.h>
 #include <sched.h>
 #include <signal.h>
+#include <sys/mman.h>
 #include <sys/prctl.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -22,14 +26,42 @@
 namespace trajsim::sim {
 namespace {
 
-// What a worker writes per frame: a header, then the payload (the frame's RGB bytes, or an
-// error message).
+// A worker's frames travel through memory shared with the parent: kSlots frame buffers per
+// worker. The worker copies frame k into slot i % kSlots (its i-th frame) and writes a header
+// through its pipe; the parent copies the slot out and writes one byte back through the
+// worker's second pipe, which frees the slot. A worker waits for that byte before it reuses a
+// slot, so it runs at most kSlots frames ahead. (Through the pipe itself, 2.8 MB a frame at
+// 1280x720, two workers drew 0.70 of two bare loops' throughput: bench/README.md.) An error's
+// message follows its header through the pipe.
 struct Header {
   std::int64_t frame;  // k
-  std::int32_t kind;   // kFrame or kError
-  std::int32_t bytes;  // payload size
+  std::int32_t kind;   // kFrame (in slot `slot`) or kError (the message follows)
+  std::int32_t bytes;  // the frame's size, or the message's
+  std::int32_t slot;   // kFrame: which slot holds it
+  std::int32_t unused = 0;
 };
 constexpr std::int32_t kFrame = 1, kError = 2;
+constexpr int kSlots = 2;
+
+// kSlots frames of `bytes` each, shared with the processes forked after it is made
+class SharedFrames {
+ public:
+  explicit SharedFrames(std::size_t bytes) : bytes_(bytes) {
+    void* p = ::mmap(nullptr, kSlots * bytes, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+    data_ = p == MAP_FAILED ? nullptr : static_cast<std::uint8_t*>(p);
+  }
+  ~SharedFrames() {
+    if (data_ != nullptr) ::munmap(data_, kSlots * bytes_);
+  }
+  SharedFrames(const SharedFrames&) = delete;
+  SharedFrames& operator=(const SharedFrames&) = delete;
+  bool ok() const { return data_ != nullptr; }
+  std::uint8_t* slot(int i) const { return data_ + static_cast<std::size_t>(i) * bytes_; }
+
+ private:
+  std::size_t bytes_;
+  std::uint8_t* data_ = nullptr;
+};
 
 bool write_all(int fd, const void* data, std::size_t size) {
   const char* p = static_cast<const char*>(data);
@@ -68,14 +100,16 @@ std::optional<std::string> wrong_size(const FrameJob& job, long k, const Image& 
          ", the job's frames " + std::to_string(job.width) + "x" + std::to_string(job.height);
 }
 
-// The body of worker w of `workers`: frames w, w + workers, ... into fd; never returns.
-[[noreturn]] void worker_main(const FrameJob& job, int w, int workers, std::optional<int> threads, int fd) {
+// The body of worker w of `workers`: frames w, w + workers, ... into `frames`, their headers
+// into fd, the freed slots' bytes from `freed`; never returns.
+[[noreturn]] void worker_main(const FrameJob& job, int w, int workers, std::optional<int> threads, int fd, int freed,
+                              const SharedFrames& frames) {
   // this process dies with its parent, and on Ctrl-C (the parent sees the pipe close)
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
   for (int sig : {SIGINT, SIGTERM, SIGPIPE}) ::signal(sig, SIG_DFL);
   if (threads) ::setenv("LP_NUM_THREADS", std::to_string(*threads).c_str(), 1);
   const auto fail = [&](long k, const std::string& message) {
-    const Header h{k, kError, static_cast<std::int32_t>(message.size())};
+    const Header h{k, kError, static_cast<std::int32_t>(message.size()), 0};
     write_all(fd, &h, sizeof h);
     write_all(fd, message.data(), message.size());
     ::_exit(1);
@@ -84,11 +118,16 @@ std::optional<std::string> wrong_size(const FrameJob& job, long k, const Image& 
     auto draw = job.setup();
     if (!draw) fail(w, draw.error().message);
     const std::size_t bytes = 3 * static_cast<std::size_t>(job.width) * job.height;
-    for (long k = w; k < job.frames; k += workers) {
+    long i = 0;
+    for (long k = w; k < job.frames; k += workers, ++i) {
       const Image& im = (*draw)(k);
       if (auto wrong = wrong_size(job, k, im)) fail(k, *wrong);
-      const Header h{k, kFrame, static_cast<std::int32_t>(bytes)};
-      if (!write_all(fd, &h, sizeof h) || !write_all(fd, im.rgb.data(), bytes)) ::_exit(1);  // the parent left
+      const int slot = static_cast<int>(i % kSlots);
+      char byte;
+      if (i >= kSlots && !read_all(freed, &byte, 1, nullptr)) ::_exit(1);  // the parent left
+      std::memcpy(frames.slot(slot), im.rgb.data(), bytes);
+      const Header h{k, kFrame, static_cast<std::int32_t>(bytes), slot};
+      if (!write_all(fd, &h, sizeof h)) ::_exit(1);  // the parent left
     }
   } catch (const std::exception& e) {
     fail(w, e.what());
@@ -106,6 +145,7 @@ class Pool {
   ~Pool() {
     for (std::size_t i = 0; i < pid_.size(); ++i) {
       if (fd_[i] >= 0) ::close(fd_[i]);
+      if (freed_[i] >= 0) ::close(freed_[i]);
       if (pid_[i] > 0) {
         ::kill(pid_[i], SIGKILL);
         reap(i);
@@ -114,32 +154,58 @@ class Pool {
   }
 
   std::optional<Error> start(const FrameJob& job, int workers, std::optional<int> threads) {
+    const std::size_t bytes = 3 * static_cast<std::size_t>(job.width) * job.height;
     for (int w = 0; w < workers; ++w) {
-      int p[2];
+      frames_.push_back(std::make_unique<SharedFrames>(bytes));
+      if (!frames_.back()->ok()) {
+        return Error{"render workers: cannot map " + std::to_string(kSlots * bytes) + " bytes of shared memory (" +
+                     std::strerror(errno) + ")"};
+      }
+      int p[2], f[2];
       if (::pipe2(p, O_CLOEXEC) != 0)
         return Error{std::string("render workers: cannot create a pipe (") + std::strerror(errno) + ")"};
-      ::fcntl(p[1], F_SETPIPE_SZ, 1 << 20);  // fewer, larger writes; the default 64 KiB works too
-      const pid_t pid = ::fork();
-      if (pid < 0) {
+      // a socket, not a pipe: send's MSG_NOSIGNAL makes a worker that died an error here, not
+      // a SIGPIPE
+      if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, f) != 0) {
         ::close(p[0]);
         ::close(p[1]);
+        return Error{std::string("render workers: cannot create a pipe (") + std::strerror(errno) + ")"};
+      }
+      const pid_t pid = ::fork();
+      if (pid < 0) {
+        for (int fd : {p[0], p[1], f[0], f[1]}) ::close(fd);
         return Error{std::string("render workers: cannot fork (") + std::strerror(errno) + ")"};
       }
       if (pid == 0) {
-        // nothing of the parent's but the standard streams: not the earlier workers' pipes, not
-        // ffmpeg's input (which would then not see its end), not the parent's files
-        if (p[1] > 3) ::close_range(3, static_cast<unsigned>(p[1]) - 1, 0);
-        ::close_range(static_cast<unsigned>(p[1]) + 1, ~0U, 0);
-        worker_main(job, w, workers, threads, p[1]);
+        // nothing of the parent's but the standard streams and this worker's two pipe ends: not
+        // the earlier workers' pipes, not ffmpeg's input (which would then not see its end), not
+        // the parent's files
+        const unsigned lo = static_cast<unsigned>(std::min(p[1], f[0])),
+                       hi = static_cast<unsigned>(std::max(p[1], f[0]));
+        if (lo > 3) ::close_range(3, lo - 1, 0);
+        if (hi > lo + 1) ::close_range(lo + 1, hi - 1, 0);
+        ::close_range(hi + 1, ~0U, 0);
+        worker_main(job, w, workers, threads, p[1], f[0], *frames_.back());
       }
       ::close(p[1]);
+      ::close(f[0]);
       pid_.push_back(pid);
       fd_.push_back(p[0]);
+      freed_.push_back(f[1]);
     }
     return std::nullopt;
   }
 
   int fd(int w) const { return fd_[w]; }
+  const std::uint8_t* slot(int w, int i) const { return frames_[w]->slot(i); }
+  // worker w may draw into the slot it sent last but one again; false when it has gone
+  bool free(int w) const {
+    const char byte = 0;
+    ssize_t n;
+    while ((n = ::send(freed_[w], &byte, 1, MSG_NOSIGNAL)) < 0 && errno == EINTR) {
+    }
+    return n == 1;
+  }
 
   // worker w's exit, as words; its pid is cleared
   std::string reap(std::size_t w) {
@@ -158,7 +224,8 @@ class Pool {
   std::optional<Error> finish() {
     for (std::size_t w = 0; w < pid_.size(); ++w) {
       ::close(fd_[w]);
-      fd_[w] = -1;
+      ::close(freed_[w]);
+      fd_[w] = freed_[w] = -1;
       const std::string how = reap(w);
       if (!how.empty()) return Error{"render worker " + std::to_string(w) + " " + how};
     }
@@ -167,7 +234,9 @@ class Pool {
 
  private:
   std::vector<pid_t> pid_;
-  std::vector<int> fd_;
+  std::vector<int> fd_;     // the frames' headers (and an error's message), from the worker
+  std::vector<int> freed_;  // the freed slots, to the worker
+  std::vector<std::unique_ptr<SharedFrames>> frames_;
 };
 
 // the number of threads of this process (/proc/self/status); 0 when it cannot be read
@@ -243,13 +312,14 @@ Result<FrameStats> render_frames(const FrameJob& job, const FrameSink& sink, con
       read_all(pool.fd(w), message.data(), message.size(), cancel);
       return Error{message};
     }
-    if (h.kind != kFrame || h.frame != k || static_cast<std::size_t>(h.bytes) != bytes) {
+    if (h.kind != kFrame || h.frame != k || static_cast<std::size_t>(h.bytes) != bytes || h.slot < 0 ||
+        h.slot >= kSlots) {
       return Error{"render worker " + std::to_string(w) + ": unexpected record for frame " + std::to_string(k)};
     }
-    if (!read_all(pool.fd(w), frame.rgb.data(), bytes, cancel)) {
-      if (interrupted(cancel)) return Error{kInterrupted};
-      return Error{"render worker " + std::to_string(w) + " stopped in frame " + std::to_string(k)};
-    }
+    std::memcpy(frame.rgb.data(), pool.slot(w, h.slot), bytes);
+    // the slot is free again if the worker has a frame to draw into it (a worker that died is
+    // found at its next header)
+    if (k + static_cast<long>(kSlots) * workers < job.frames) pool.free(w);
     if (auto e = sink(k, frame)) return *e;
   }
   if (auto e = pool.finish()) return *e;
