@@ -43,6 +43,7 @@ struct Renderer::State {
   double overlay_alpha = 1;             // options.fxaa: the opacity of mjr_overlay's box
   Image image;
   mjvGLCamera last_camera{};
+  bool drew_background = false;  // in the last render()
 
   ~State() {
     if (osmesa) gl->MakeCurrent(osmesa, window.data(), GL_UNSIGNED_BYTE, options.width, options.height);
@@ -63,6 +64,7 @@ struct Renderer::State {
   void add_light(const View& view);
   void add_traces(std::span<const Trace> traces);
   void draw_background() const;
+  bool floor_fills_view() const;
   void draw_overlays(const Decorations& deco);
   double measure_overlay_alpha();
   void draw_text_and_read(const Decorations& deco, bool scene);
@@ -208,6 +210,40 @@ void Renderer::State::add_traces(std::span<const Trace> traces) {
   }
 }
 
+// Whether the (opaque) floor covers every pixel of the last camera's view, so that the
+// background cannot show anywhere: the rays through the image's four corners hit the floor
+// from above, inside its square, between the near and the far plane (with a margin). The
+// screen's preimage on the floor plane is then the quadrilateral of those four points, inside
+// the (convex) square, and the depth, linear on the plane, lies between the corners' depths.
+// From above (the Omega's view, elevation -70) it does; the background quad, depth-tested at
+// every pixel, then draws nothing.
+bool Renderer::State::floor_fills_view() const {
+  if (!options.floor || options.floor_rgba[3] < 1) return false;
+  const mjvGLCamera& c = last_camera;
+  const Eigen::Vector3d pos(c.pos[0], c.pos[1], c.pos[2]);
+  const Eigen::Vector3d forward = Eigen::Vector3d(c.forward[0], c.forward[1], c.forward[2]).normalized();
+  const Eigen::Vector3d up = Eigen::Vector3d(c.up[0], c.up[1], c.up[2]).normalized();
+  const Eigen::Vector3d right = forward.cross(up);
+  const double height = pos.z() - options.floor_height;
+  if (!(height > 0)) return false;
+  const double half = options.floor_size > 0 ? options.floor_size : 15 * extent();
+  const double halfwidth = 0.5 * static_cast<double>(options.width) / options.height *
+                           (c.frustum_top - c.frustum_bottom);
+  for (const double x : {c.frustum_center - halfwidth, c.frustum_center + halfwidth}) {
+    for (const double y : {static_cast<double>(c.frustum_bottom), static_cast<double>(c.frustum_top)}) {
+      // the corner on the near plane, from the eye; the ray's forward component is `near`
+      const Eigen::Vector3d d = c.frustum_near * forward + x * right + y * up;
+      if (!(d.z() < 0)) return false;
+      const double t = height / -d.z();
+      const Eigen::Vector3d hit = pos + t * d;
+      if (std::abs(hit.x()) > 0.999 * half || std::abs(hit.y()) > 0.999 * half) return false;
+      const double depth = t * c.frustum_near;
+      if (!(depth > 1.001 * c.frustum_near && depth < 0.999 * c.frustum_far)) return false;
+    }
+  }
+  return true;
+}
+
 // a vertical gradient where nothing was drawn: a screen quad at the far plane,
 // depth-tested LEQUAL against the cleared depth (1), so geometry stays in front
 void Renderer::State::draw_background() const {
@@ -289,7 +325,8 @@ const Image& Renderer::render(std::span<const double> qpos, const View& view, co
   const mjrRect viewport = {0, 0, s.options.width, s.options.height};
   mjr_setBuffer(mjFB_OFFSCREEN, &s.context);
   mjr_render(viewport, &s.scene, &s.context);
-  s.draw_background();
+  s.drew_background = !(s.options.skip_hidden_background && s.floor_fills_view());
+  if (s.drew_background) s.draw_background();
   s.draw_text_and_read(deco, true);
   return s.image;
 }
@@ -383,6 +420,8 @@ void Renderer::State::draw_text_and_read(const Decorations& deco, bool scene) {
     }
   }
 }
+
+bool Renderer::drew_background() const { return state_->drew_background; }
 
 std::optional<Eigen::Vector2d> Renderer::project(const Eigen::Vector3d& world) const {
   const State& s = *state_;

@@ -253,6 +253,70 @@ TEST(RendererTest, SameStateGivesTheSameBits) {
   EXPECT_FALSE(first == other);
 }
 
+// The background is left out only where the floor hides it: over a sweep of views from above
+// to nearly level (elevation -89 to -3 degrees, three distances, two azimuths, the Omega's look
+// with fxaa and the overlay), the frames with skip_hidden_background are the bits of those that
+// always draw it, in a magenta that would show wherever the background does. The sweep has views
+// of both kinds (the floor filling the view from above, the horizon in it from the side), and
+// the Omega's view (elevation -70, from 2 m) leaves the background out. A floor wider than the
+// far plane reaches is cut by it, and there the background shows again.
+TEST(RendererTest, TheBackgroundIsLeftOutOnlyWhereTheFloorHidesIt) {
+  const Robot robot = ur5();
+  RendererOptions o;
+  o.width = 192;
+  o.height = 108;
+  o.samples = 0;
+  o.fxaa = true;
+  o.robot_alpha = 0.35;
+  o.background_top = o.background_bottom = {1, 0, 1, 1};
+  RendererOptions always = o;
+  always.skip_hidden_background = false;
+  auto skip = Renderer::create(robot.model(), o).value();
+  auto draw = Renderer::create(robot.model(), always).value();
+  Decorations deco;
+  deco.overlay_left = "time";
+  deco.overlay_right = "1.234 s";
+  int left_out = 0, drawn = 0;
+  for (double elevation = -89; elevation <= -3; elevation += 4) {
+    for (double distance : {1.0, 2.0, 4.0}) {
+      for (double azimuth : {90.0, 200.0}) {
+        View v = front_view();
+        v.elevation = elevation;
+        v.distance = distance;
+        v.azimuth = azimuth;
+        const Image& a = skip->render(ur5_pose(robot), v, deco);
+        const Image& b = draw->render(ur5_pose(robot), v, deco);
+        ASSERT_TRUE(a == b) << "elevation " << elevation << ", distance " << distance << ", azimuth " << azimuth;
+        ASSERT_TRUE(draw->drew_background());
+        (skip->drew_background() ? drawn : left_out)++;
+      }
+    }
+  }
+  EXPECT_GT(left_out, 10);
+  EXPECT_GT(drawn, 10);
+  // a floor 500 m wide reaches past the far plane (50 extents): there the far plane decides,
+  // seen from just above the angle at which the image's top edge meets the floor 50 m away
+  o.floor_size = always.floor_size = 500;
+  auto skip_wide = Renderer::create(robot.model(), o).value();
+  auto draw_wide = Renderer::create(robot.model(), always).value();
+  int wide_drawn = 0;
+  for (double elevation = -21; elevation >= -28; elevation -= 0.25) {
+    View v = front_view();
+    v.elevation = elevation;
+    const Image& a = skip_wide->render(ur5_pose(robot), v, deco);
+    const Image& b = draw_wide->render(ur5_pose(robot), v, deco);
+    ASSERT_TRUE(a == b) << "a 500 m floor, elevation " << elevation;
+    wide_drawn += skip_wide->drew_background();
+  }
+  EXPECT_GT(wide_drawn, 0);
+  EXPECT_LT(wide_drawn, 29);
+  View omega = front_view();
+  omega.elevation = -70;
+  skip->render(ur5_pose(robot), omega, deco);
+  EXPECT_FALSE(skip->drew_background());
+  std::printf("background left out in %d of %d views\n", left_out, left_out + drawn);
+}
+
 TEST(RendererTest, KinematicsAloneGiveThePosesTheSceneReads) {
   // mjv_updateScene reads geom, site, camera and light poses (and subtree COMs for
   // tracking cameras): render() computes them with mj_kinematics, mj_comPos and

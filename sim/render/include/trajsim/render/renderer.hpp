@@ -117,7 +117,10 @@ struct RendererOptions {
   Rgba floor_rgba = {0.55f, 0.57f, 0.6f, 1};
   Rgba background_top = {0.80f, 0.86f, 0.93f, 1};     //!< gradient, top of the image
   Rgba background_bottom = {0.64f, 0.68f, 0.74f, 1};  //!< gradient, bottom of the image; the fog colour
-  int max_trace_segments = 4000;                      //!< segments per frame, all traces together; more are dropped
+  /// Leave the background out where the floor provably covers the whole view (seen from above;
+  /// the same picture, bit for bit, a full-screen pass less); false: draw it always.
+  bool skip_hidden_background = true;
+  int max_trace_segments = 4000;  //!< segments per frame, all traces together; more are dropped
   /// mjtFontScale for the overlay (50, 100, 150, ...); 0: by image height
   /// (100 up to 480 px, 150 up to 800 px, else 200).
   int font_scale = 0;
@@ -145,6 +148,10 @@ class Renderer {
   /// traces ignored), e.g. a panel of results beside rendered tiles. Valid until the next
   /// render() or render_panel().
   const Image& render_panel(const Decorations& deco);
+
+  /// Whether the last render() drew the background gradient (false where the floor covered
+  /// the whole view and RendererOptions::skip_hidden_background left it out).
+  bool drew_background() const;
 
   /// The pixel (x right, y down, [px], pixel centres at +0.5) where a world
   /// point [m] appears in the last render(); unset when it is behind the camera.
