@@ -26,13 +26,14 @@
 namespace trajsim::sim {
 namespace {
 
-// A worker's frames travel through memory shared with the parent: kSlots frame buffers per
-// worker. The worker copies frame k into slot i % kSlots (its i-th frame) and writes a header
-// through its pipe; the parent copies the slot out and writes one byte back through the
-// worker's second pipe, which frees the slot. A worker waits for that byte before it reuses a
-// slot, so it runs at most kSlots frames ahead. (Through the pipe itself, 2.8 MB a frame at
-// 1280x720, two workers drew 0.70 of two bare loops' throughput: bench/README.md.) An error's
-// message follows its header through the pipe.
+// A worker's frames travel through memory shared with the parent: a few frame buffers (slots)
+// per worker. The worker copies frame k into slot i % slots (its i-th frame) and writes a
+// header through its pipe; the parent copies the slot out and writes one byte back through the
+// worker's second channel, which frees the slot. A worker waits for that byte before it reuses
+// a slot, so it runs at most `slots` frames ahead of the parent, which takes the frames in
+// order, from the workers in turn. (Through the pipe itself, 2.8 MB a frame at 1280x720, two
+// workers drew 0.70 of two bare loops' throughput: bench/README.md.) An error's message
+// follows its header through the pipe.
 struct Header {
   std::int64_t frame;  // k
   std::int32_t kind;   // kFrame (in slot `slot`) or kError (the message follows)
@@ -41,25 +42,34 @@ struct Header {
   std::int32_t unused = 0;
 };
 constexpr std::int32_t kFrame = 1, kError = 2;
-constexpr int kSlots = 2;
 
-// kSlots frames of `bytes` each, shared with the processes forked after it is made
+// Slots per worker: 8 (a worker a few frames slower than the other then does not hold it up),
+// fewer where 8 frames would take more than 64 MiB, at least 2.
+int slots_for(std::size_t bytes) {
+  constexpr std::size_t kBudget = std::size_t{64} << 20;
+  return static_cast<int>(std::clamp<std::size_t>(kBudget / std::max<std::size_t>(bytes, 1), 2, 8));
+}
+
+// `slots` frames of `bytes` each, shared with the processes forked after it is made
 class SharedFrames {
  public:
-  explicit SharedFrames(std::size_t bytes) : bytes_(bytes) {
-    void* p = ::mmap(nullptr, kSlots * bytes, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+  SharedFrames(std::size_t bytes, int slots) : bytes_(bytes), slots_(slots) {
+    void* p = ::mmap(nullptr, size(), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
     data_ = p == MAP_FAILED ? nullptr : static_cast<std::uint8_t*>(p);
   }
   ~SharedFrames() {
-    if (data_ != nullptr) ::munmap(data_, kSlots * bytes_);
+    if (data_ != nullptr) ::munmap(data_, size());
   }
   SharedFrames(const SharedFrames&) = delete;
   SharedFrames& operator=(const SharedFrames&) = delete;
   bool ok() const { return data_ != nullptr; }
+  int slots() const { return slots_; }
+  std::size_t size() const { return static_cast<std::size_t>(slots_) * bytes_; }
   std::uint8_t* slot(int i) const { return data_ + static_cast<std::size_t>(i) * bytes_; }
 
  private:
   std::size_t bytes_;
+  int slots_;
   std::uint8_t* data_ = nullptr;
 };
 
@@ -122,9 +132,9 @@ std::optional<std::string> wrong_size(const FrameJob& job, long k, const Image& 
     for (long k = w; k < job.frames; k += workers, ++i) {
       const Image& im = (*draw)(k);
       if (auto wrong = wrong_size(job, k, im)) fail(k, *wrong);
-      const int slot = static_cast<int>(i % kSlots);
+      const int slot = static_cast<int>(i % frames.slots());
       char byte;
-      if (i >= kSlots && !read_all(freed, &byte, 1, nullptr)) ::_exit(1);  // the parent left
+      if (i >= frames.slots() && !read_all(freed, &byte, 1, nullptr)) ::_exit(1);  // the parent left
       std::memcpy(frames.slot(slot), im.rgb.data(), bytes);
       const Header h{k, kFrame, static_cast<std::int32_t>(bytes), slot};
       if (!write_all(fd, &h, sizeof h)) ::_exit(1);  // the parent left
@@ -156,10 +166,10 @@ class Pool {
   std::optional<Error> start(const FrameJob& job, int workers, std::optional<int> threads) {
     const std::size_t bytes = 3 * static_cast<std::size_t>(job.width) * job.height;
     for (int w = 0; w < workers; ++w) {
-      frames_.push_back(std::make_unique<SharedFrames>(bytes));
+      frames_.push_back(std::make_unique<SharedFrames>(bytes, slots_for(bytes)));
       if (!frames_.back()->ok()) {
-        return Error{"render workers: cannot map " + std::to_string(kSlots * bytes) + " bytes of shared memory (" +
-                     std::strerror(errno) + ")"};
+        return Error{"render workers: cannot map " + std::to_string(frames_.back()->size()) +
+                     " bytes of shared memory (" + std::strerror(errno) + ")"};
       }
       int p[2], f[2];
       if (::pipe2(p, O_CLOEXEC) != 0)
@@ -198,6 +208,7 @@ class Pool {
 
   int fd(int w) const { return fd_[w]; }
   const std::uint8_t* slot(int w, int i) const { return frames_[w]->slot(i); }
+  int slots() const { return frames_.front()->slots(); }
   // worker w may draw into the slot it sent last but one again; false when it has gone
   bool free(int w) const {
     const char byte = 0;
@@ -313,13 +324,13 @@ Result<FrameStats> render_frames(const FrameJob& job, const FrameSink& sink, con
       return Error{message};
     }
     if (h.kind != kFrame || h.frame != k || static_cast<std::size_t>(h.bytes) != bytes || h.slot < 0 ||
-        h.slot >= kSlots) {
+        h.slot >= pool.slots()) {
       return Error{"render worker " + std::to_string(w) + ": unexpected record for frame " + std::to_string(k)};
     }
     std::memcpy(frame.rgb.data(), pool.slot(w, h.slot), bytes);
     // the slot is free again if the worker has a frame to draw into it (a worker that died is
     // found at its next header)
-    if (k + static_cast<long>(kSlots) * workers < job.frames) pool.free(w);
+    if (k + static_cast<long>(pool.slots()) * workers < job.frames) pool.free(w);
     if (auto e = sink(k, frame)) return *e;
   }
   if (auto e = pool.finish()) return *e;
