@@ -104,7 +104,7 @@ bool bound_x(long double g, long double r, long double scale, double& lo, double
 // the double products' in their last bits (durations of 2,983 random plans: 338 differ by
 // more than 1e-12 relative, 92 by more than 1e-9, two degenerate ones with near-zero path
 // speed by 29 % and 73 %), at no cost measured (a 6-joint plan on 1000 intervals: 1.38-1.50
-// ms either way).
+// ms either way, three runs of 100 plans of each, alternating).
 bool project_on_x(const std::vector<HalfPlane>& rows, double& lo, double& hi) {
   for (const HalfPlane& p : rows) {
     if (p.alpha == 0) {
@@ -380,7 +380,7 @@ Result<ToppPlan> plan_topp(const JointTrajectory& path, const ToppLimits& limits
     // to the fastest the controllable sets allow there.
     const double speed = std::sqrt(x) + std::sqrt(plan.x[i + 1]);
     const double fastest = std::sqrt(plan.upper[i]) + std::sqrt(plan.upper[i + 1]);
-    if (!(speed > kRestSpeed * fastest) || !(speed > 0)) {
+    if (!(speed > kRestSpeed * fastest)) {  // fastest >= speed: also a speed of 0
       return Error{"the path speed is zero from " + at_s(plan.s[i]) + " to " + at_s(plan.s[i + 1]) +
                    ": the motion stops at a grid point and cannot go on within one interval (give more grid "
                    "intervals; " +

@@ -179,7 +179,7 @@ class Pool {
       if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, f) != 0) {
         ::close(p[0]);
         ::close(p[1]);
-        return Error{std::string("render workers: cannot create a pipe (") + std::strerror(errno) + ")"};
+        return Error{std::string("render workers: cannot create a socket pair (") + std::strerror(errno) + ")"};
       }
       const pid_t pid = ::fork();
       if (pid < 0) {
@@ -187,9 +187,9 @@ class Pool {
         return Error{std::string("render workers: cannot fork (") + std::strerror(errno) + ")"};
       }
       if (pid == 0) {
-        // nothing of the parent's but the standard streams and this worker's two pipe ends: not
-        // the earlier workers' pipes, not ffmpeg's input (which would then not see its end), not
-        // the parent's files
+        // nothing of the parent's but the standard streams and this worker's ends of its pipe
+        // and its socket: not the earlier workers' pipes, not ffmpeg's input (which would then
+        // not see its end), not the parent's files
         const unsigned lo = static_cast<unsigned>(std::min(p[1], f[0])),
                        hi = static_cast<unsigned>(std::max(p[1], f[0]));
         if (lo > 3) ::close_range(3, lo - 1, 0);
@@ -209,7 +209,7 @@ class Pool {
   int fd(int w) const { return fd_[w]; }
   const std::uint8_t* slot(int w, int i) const { return frames_[w]->slot(i); }
   int slots() const { return frames_.front()->slots(); }
-  // worker w may draw into the slot it sent last but one again; false when it has gone
+  // worker w may draw into the oldest slot it has filled again; false when it has gone
   bool free(int w) const {
     const char byte = 0;
     ssize_t n;

@@ -5,8 +5,8 @@
 // one scene at a time (two Renderers on two threads made 12.4 frames/s against one's 11.8,
 // bench/README.md). So render_frames forks worker processes, each of which makes its own
 // renderer (the first OSMesa context of that process) and draws every W-th frame; the frames
-// come back through memory shared with each worker (two frames' worth: a worker draws one
-// while this process takes the other), announced through a pipe, and are handed to the sink
+// come back through memory shared with each worker (up to 8 frames' worth, so that a worker
+// may run a few frames ahead), announced through a pipe, and are handed to the sink
 // in order, in this process, while the workers draw the next ones (and ffmpeg, a process of
 // its own, encodes).
 //
