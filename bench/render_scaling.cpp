@@ -440,8 +440,8 @@ int main(int argc, char** argv) {
   {
     std::vector<double> v, w;
     for (int r = 0; r < rounds && r < static_cast<int>(g_steady[cpus].size()); ++r) {
-      v.push_back(g_steady[cpus][r] / cpus / (rows[2].fps[r] / cpus));
-      w.push_back(g_steady[cpus][r] / cpus / (rows[no_fog].fps[r] / cpus));
+      v.push_back(g_steady[cpus][r] / rows[2].fps[r]);  // per worker over per loop: the counts cancel
+      w.push_back(g_steady[cpus][r] / rows[no_fog].fps[r]);
     }
     if (!v.empty()) {
       std::printf(
@@ -450,7 +450,9 @@ int main(int argc, char** argv) {
     }
   }
   // the hand-over alone, after the table (its rounds one after the other)
-  for (int w : {1, cpus}) {
+  std::vector<int> counts{1};
+  if (cpus > 1) counts.push_back(cpus);
+  for (int w : counts) {
     std::vector<double> fps, parent, workers;
     for (int r = 0; r < rounds; ++r) {
       const HandOver h = hand_over(4 * frames, w);
@@ -462,7 +464,6 @@ int main(int argc, char** argv) {
         "hand-over alone (frames not drawn), %d worker%s: %.0f frames/s; CPU a frame: %.2f ms here, %.2f ms in "
         "the workers (medians of %d rounds of %ld frames)\n",
         w, w > 1 ? "s" : "", median(fps), median(parent), median(workers), rounds, 4 * frames);
-    if (w == cpus) break;
   }
   return 0;
 }

@@ -59,6 +59,8 @@ struct Renderer::State {
 
   // the model's size, for the floor and the light
   double extent() const { return model->stat.extent > 0 ? model->stat.extent : 1.0; }
+  // the floor's half size [m]
+  double floor_half() const { return options.floor_size > 0 ? options.floor_size : 15 * extent(); }
 
   void add_floor();
   void add_light(const View& view);
@@ -150,10 +152,30 @@ Result<std::unique_ptr<Renderer>> Renderer::create(const mjModel* model, const R
   return std::unique_ptr<Renderer>(new Renderer(std::move(s)));
 }
 
+namespace {
+
+// The eye and its axes of a camera mjr_render draws with, and the half width of its frustum on
+// the near plane (left and right from the image's aspect ratio, as mjr_render sets them)
+struct CameraFrame {
+  Eigen::Vector3d pos, forward, up, right;
+  double halfwidth;
+};
+CameraFrame camera_frame(const mjvGLCamera& c, int width, int height) {
+  CameraFrame f;
+  f.pos = Eigen::Vector3d(c.pos[0], c.pos[1], c.pos[2]);
+  f.forward = Eigen::Vector3d(c.forward[0], c.forward[1], c.forward[2]).normalized();
+  f.up = Eigen::Vector3d(c.up[0], c.up[1], c.up[2]).normalized();
+  f.right = f.forward.cross(f.up);
+  f.halfwidth = 0.5 * static_cast<double>(width) / height * (c.frustum_top - c.frustum_bottom);
+  return f;
+}
+
+}  // namespace
+
 // a plane at the floor height, under the model's centre
 void Renderer::State::add_floor() {
   if (!options.floor || scene.ngeom >= scene.maxgeom) return;
-  const double half = options.floor_size > 0 ? options.floor_size : 15 * extent();
+  const double half = floor_half();
   const mjtNum size[3] = {half, half, half / 20};
   const mjtNum pos[3] = {0, 0, options.floor_height};
   mjvGeom* g = scene.geoms + scene.ngeom++;
@@ -220,22 +242,17 @@ void Renderer::State::add_traces(std::span<const Trace> traces) {
 bool Renderer::State::floor_fills_view() const {
   if (!options.floor || options.floor_rgba[3] < 1) return false;
   const mjvGLCamera& c = last_camera;
-  const Eigen::Vector3d pos(c.pos[0], c.pos[1], c.pos[2]);
-  const Eigen::Vector3d forward = Eigen::Vector3d(c.forward[0], c.forward[1], c.forward[2]).normalized();
-  const Eigen::Vector3d up = Eigen::Vector3d(c.up[0], c.up[1], c.up[2]).normalized();
-  const Eigen::Vector3d right = forward.cross(up);
-  const double height = pos.z() - options.floor_height;
+  const CameraFrame f = camera_frame(c, options.width, options.height);
+  const double height = f.pos.z() - options.floor_height;
   if (!(height > 0)) return false;
-  const double half = options.floor_size > 0 ? options.floor_size : 15 * extent();
-  const double halfwidth = 0.5 * static_cast<double>(options.width) / options.height *
-                           (c.frustum_top - c.frustum_bottom);
-  for (const double x : {c.frustum_center - halfwidth, c.frustum_center + halfwidth}) {
+  const double half = floor_half();
+  for (const double x : {c.frustum_center - f.halfwidth, c.frustum_center + f.halfwidth}) {
     for (const double y : {static_cast<double>(c.frustum_bottom), static_cast<double>(c.frustum_top)}) {
       // the corner on the near plane, from the eye; the ray's forward component is `near`
-      const Eigen::Vector3d d = c.frustum_near * forward + x * right + y * up;
+      const Eigen::Vector3d d = c.frustum_near * f.forward + x * f.right + y * f.up;
       if (!(d.z() < 0)) return false;
       const double t = height / -d.z();
-      const Eigen::Vector3d hit = pos + t * d;
+      const Eigen::Vector3d hit = f.pos + t * d;
       if (std::abs(hit.x()) > 0.999 * half || std::abs(hit.y()) > 0.999 * half) return false;
       const double depth = t * c.frustum_near;
       if (!(depth > 1.001 * c.frustum_near && depth < 0.999 * c.frustum_far)) return false;
@@ -426,20 +443,16 @@ bool Renderer::drew_background() const { return state_->drew_background; }
 std::optional<Eigen::Vector2d> Renderer::project(const Eigen::Vector3d& world) const {
   const State& s = *state_;
   const mjvGLCamera& c = s.last_camera;
-  const Eigen::Vector3d pos(c.pos[0], c.pos[1], c.pos[2]);
-  const Eigen::Vector3d forward = Eigen::Vector3d(c.forward[0], c.forward[1], c.forward[2]).normalized();
-  const Eigen::Vector3d up = Eigen::Vector3d(c.up[0], c.up[1], c.up[2]).normalized();
-  const Eigen::Vector3d right = forward.cross(up);
-  const Eigen::Vector3d v = world - pos;
-  const double z = v.dot(forward);
+  const CameraFrame f = camera_frame(c, s.options.width, s.options.height);
+  const Eigen::Vector3d v = world - f.pos;
+  const double z = v.dot(f.forward);
   if (z <= 0) return std::nullopt;
-  // on the near plane, then the frustum mjr_render uses: left/right from the aspect ratio
-  const double xn = v.dot(right) * c.frustum_near / z;
-  const double yn = v.dot(up) * c.frustum_near / z;
+  // on the near plane, then the frustum mjr_render uses
+  const double xn = v.dot(f.right) * c.frustum_near / z;
+  const double yn = v.dot(f.up) * c.frustum_near / z;
   const double w = s.options.width, h = s.options.height;
-  const double halfwidth = 0.5 * w / h * (c.frustum_top - c.frustum_bottom);
-  const double left = c.frustum_center - halfwidth;
-  const double px = (xn - left) / (2 * halfwidth) * w;
+  const double left = c.frustum_center - f.halfwidth;
+  const double px = (xn - left) / (2 * f.halfwidth) * w;
   const double py = (yn - c.frustum_bottom) / (c.frustum_top - c.frustum_bottom) * h;
   return Eigen::Vector2d(px, h - py);
 }
